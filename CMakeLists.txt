@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(sphysics-c VERSION 0.1.0 DESCRIPTION "Smoothed Particle Hydrodynamics, SPHysics-compatible"
+        LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPH_WERROR "Treat compiler warnings as errors" OFF)
+option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+# -ffp-contract=off: no fused multiply-add, so results match the legacy
+# single-rounding arithmetic on every target (GENERATOR_SPEC.md §1.2).
+add_compile_options(-Wall -Wextra -Wundef -Wshadow -Wstrict-prototypes -ffp-contract=off)
+if(SPH_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# version and git revision, stamped into every tool's --version
+set(SPH_GIT_REVISION "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE SPH_GIT_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT SPH_GIT_REVISION)
+    set(SPH_GIT_REVISION "unknown")
+  endif()
+endif()
+configure_file(formats/sph_version.h.in ${CMAKE_BINARY_DIR}/generated/sph_version.h @ONLY)
+add_library(sphversion INTERFACE)
+target_include_directories(sphversion INTERFACE ${CMAKE_BINARY_DIR}/generated)
+
+add_subdirectory(formats)
+add_subdirectory(sphgen)
+add_subdirectory(sphsolve)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,22 @@
+add_library(sphformats STATIC
+    sph_error.c
+    strbuf.c
+    ftn_number.c
+    ld_reader.c
+    fields.c
+    fileio.c
+    io_indat.c
+    io_part.c
+    io_matlabin.c
+    io_dt.c
+    io_energy.c
+    io_restart.c
+    io_normals.c
+    io_gate.c
+    io_obstacle.c
+    io_wavemaker.c
+    io_bodies.c
+    io_wedge.c
+)
+target_include_directories(sphformats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sphformats PUBLIC m)

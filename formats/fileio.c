@@ -1,0 +1,220 @@
+#include "fileio.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+char *sph_path_join(const char *dir, const char *name)
+{
+    size_t a = strlen(dir), b = strlen(name);
+    char *p = malloc(a + b + 2);
+    if (!p)
+        return NULL;
+    memcpy(p, dir, a);
+    size_t k = a;
+    if (a && dir[a - 1] != '/')
+        p[k++] = '/';
+    memcpy(p + k, name, b + 1);
+    return p;
+}
+
+enum sph_status sph_read_stream(void *fpv, const char *name, char **data, size_t *len,
+                                struct sph_err *err)
+{
+    FILE *fp = fpv;
+    size_t cap = 1 << 16, n = 0;
+    char *buf = malloc(cap);
+    if (!buf)
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+    for (;;) {
+        if (n + 1 >= cap) {
+            char *p = realloc(buf, cap * 2);
+            if (!p) {
+                free(buf);
+                return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+            }
+            buf = p;
+            cap *= 2;
+        }
+        size_t got = fread(buf + n, 1, cap - n - 1, fp);
+        n += got;
+        if (got == 0) {
+            if (ferror(fp)) {
+                int e = errno;
+                free(buf);
+                return sph_fail(err, SPH_EFAIL, "%s: read error: %s", name, strerror(e));
+            }
+            break;
+        }
+    }
+    buf[n] = '\0';
+    *data = buf;
+    *len = n;
+    return SPH_OK;
+}
+
+enum sph_status sph_read_file(const char *path, char **data, size_t *len, struct sph_err *err)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return sph_fail(err, errno == ENOENT ? SPH_EINPUT : SPH_EFAIL, "%s: cannot open: %s",
+                        path, strerror(errno));
+    enum sph_status st = sph_read_stream(fp, path, data, len, err);
+    fclose(fp);
+    return st;
+}
+
+/* Writes data to a fresh temporary next to path; returns its name. */
+static enum sph_status write_temp(const char *path, const char *data, size_t len, char **tmp,
+                                  struct sph_err *err)
+{
+    size_t n = strlen(path);
+    char *t = malloc(n + 16);
+    if (!t)
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", path);
+    /* the temporary sits in the same directory so that rename is atomic */
+    const char *slash = strrchr(path, '/');
+    size_t dirlen = slash ? (size_t)(slash - path + 1) : 0;
+    memcpy(t, path, dirlen);
+    t[dirlen] = '.';
+    memcpy(t + dirlen + 1, path + dirlen, n - dirlen);
+    memcpy(t + n + 1, ".tmpXXXXXX", 11);
+    int fd = mkstemp(t);
+    if (fd < 0) {
+        enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: cannot create: %s", path, strerror(errno));
+        free(t);
+        return st;
+    }
+    mode_t um = umask(0);
+    umask(um);
+    if (fchmod(fd, 0666 & ~um) != 0) {
+        /* keep going: the file is still usable by its owner */
+    }
+    size_t off = 0;
+    while (off < len) {
+        ssize_t w = write(fd, data + off, len - off);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            enum sph_status st =
+                sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+            close(fd);
+            unlink(t);
+            free(t);
+            return st;
+        }
+        off += (size_t)w;
+    }
+    if (close(fd) != 0) {
+        enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+        unlink(t);
+        free(t);
+        return st;
+    }
+    *tmp = t;
+    return SPH_OK;
+}
+
+enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t len,
+                                      struct sph_err *err)
+{
+    char *tmp;
+    enum sph_status st = write_temp(path, data, len, &tmp, err);
+    if (st)
+        return st;
+    if (rename(tmp, path) != 0) {
+        st = sph_fail(err, SPH_EFAIL, "%s: cannot rename %s: %s", path, tmp, strerror(errno));
+        unlink(tmp);
+    }
+    free(tmp);
+    return st;
+}
+
+enum sph_status outset_init(struct outset *set, const char *dir, struct sph_err *err)
+{
+    memset(set, 0, sizeof *set);
+    set->dir = strdup(dir ? dir : ".");
+    if (!set->dir)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    return SPH_OK;
+}
+
+struct strbuf *outset_add(struct outset *set, const char *name)
+{
+    if (set->n == set->cap) {
+        size_t cap = set->cap ? 2 * set->cap : 16;
+        struct outfile *p = realloc(set->files, cap * sizeof *p);
+        if (!p)
+            return NULL;
+        set->files = p;
+        set->cap = cap;
+    }
+    struct outfile *f = &set->files[set->n];
+    f->name = strdup(name);
+    if (!f->name)
+        return NULL;
+    sb_init(&f->text);
+    set->n++;
+    return &f->text;
+}
+
+enum sph_status outset_commit(struct outset *set, struct sph_err *err)
+{
+    struct stat stt;
+    if (stat(set->dir, &stt) != 0 || !S_ISDIR(stt.st_mode))
+        return sph_fail(err, SPH_EINPUT, "%s: output directory does not exist", set->dir);
+    char **tmps = calloc(set->n ? set->n : 1, sizeof *tmps);
+    char **paths = calloc(set->n ? set->n : 1, sizeof *paths);
+    enum sph_status st = SPH_OK;
+    if (!tmps || !paths) {
+        st = sph_fail(err, SPH_EFAIL, "out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < set->n && !st; i++) {
+        paths[i] = sph_path_join(set->dir, set->files[i].name);
+        if (!paths[i] || set->files[i].text.oom) {
+            st = sph_fail(err, SPH_EFAIL, "%s: out of memory", set->files[i].name);
+            break;
+        }
+        st = write_temp(paths[i], set->files[i].text.data ? set->files[i].text.data : "",
+                        set->files[i].text.len, &tmps[i], err);
+    }
+    if (!st) {
+        for (size_t i = 0; i < set->n; i++) {
+            if (rename(tmps[i], paths[i]) != 0) {
+                st = sph_fail(err, SPH_EFAIL, "%s: cannot rename %s: %s", paths[i], tmps[i],
+                              strerror(errno));
+                break;
+            }
+            free(tmps[i]);
+            tmps[i] = NULL;
+        }
+    }
+done:
+    for (size_t i = 0; i < set->n; i++) {
+        if (tmps && tmps[i]) {
+            unlink(tmps[i]);
+            free(tmps[i]);
+        }
+        if (paths)
+            free(paths[i]);
+    }
+    free(tmps);
+    free(paths);
+    return st;
+}
+
+void outset_free(struct outset *set)
+{
+    for (size_t i = 0; i < set->n; i++) {
+        free(set->files[i].name);
+        sb_free(&set->files[i].text);
+    }
+    free(set->files);
+    free(set->dir);
+    memset(set, 0, sizeof *set);
+}

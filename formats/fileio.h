@@ -1,0 +1,45 @@
+/* Whole-file reading, and writing that never leaves a half-written file:
+ * data goes to a temporary name in the target directory and is renamed
+ * over the target once complete. */
+#ifndef SPH_FILEIO_H
+#define SPH_FILEIO_H
+
+#include <stddef.h>
+
+#include "sph_error.h"
+#include "strbuf.h"
+
+/* Reads path into a NUL-terminated malloc'ed buffer. A missing file is
+ * SPH_EINPUT ("path: cannot open: No such file or directory"). */
+enum sph_status sph_read_file(const char *path, char **data, size_t *len, struct sph_err *err);
+/* Reads a stream (e.g. stdin) the same way. */
+enum sph_status sph_read_stream(void *fp, const char *name, char **data, size_t *len,
+                                struct sph_err *err);
+
+enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t len,
+                                      struct sph_err *err);
+
+/* A set of files produced together: nothing reaches its final name until
+ * every file of the set has been written completely. */
+struct outfile {
+    char *name;
+    struct strbuf text;
+};
+
+struct outset {
+    char *dir;
+    size_t n, cap;
+    struct outfile *files;
+};
+
+enum sph_status outset_init(struct outset *set, const char *dir, struct sph_err *err);
+/* Returns the buffer to fill for file `name` (relative to dir), or NULL
+ * when out of memory. */
+struct strbuf *outset_add(struct outset *set, const char *name);
+enum sph_status outset_commit(struct outset *set, struct sph_err *err);
+void outset_free(struct outset *set);
+
+/* dir + "/" + name, malloc'ed */
+char *sph_path_join(const char *dir, const char *name);
+
+#endif

@@ -1,0 +1,123 @@
+#include "io_part.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ftn_number.h"
+
+const struct io_part_column io_part_columns[IO_PART_NCOL] = {
+    {"x", "position x", "m"},       {"z", "position z", "m"},       {"u", "velocity x", "m/s"},
+    {"w", "velocity z", "m/s"},     {"rho", "density", "kg/m^3"}, {"p", "pressure", "Pa"},
+    {"m", "mass", "kg"},
+};
+
+void io_part_write(struct strbuf *sb, size_t n, const struct io_col cols[IO_PART_NCOL])
+{
+    sb_reserve(sb, n * (16 * IO_PART_NCOL + 1));
+    for (size_t i = 0; i < n; i++) {
+        for (int c = 0; c < IO_PART_NCOL; c++)
+            ftn_e(sb, cols[c].d ? cols[c].d[i] : (double)cols[c].f[i], 16, 8);
+        sb_putc(sb, '\n');
+    }
+}
+
+void io_part_free(struct io_part *p)
+{
+    for (int c = 0; c < IO_PART_NCOL; c++)
+        free(p->col[c]);
+    memset(p, 0, sizeof *p);
+}
+
+static int is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+enum sph_status io_part_read(const char *text, size_t len, const char *name, long expect_n,
+                             unsigned f32_mask, struct io_part *p, struct sph_err *err)
+{
+    memset(p, 0, sizeof *p);
+    size_t cap = expect_n >= 0 ? (size_t)expect_n : 1024;
+    if (cap == 0)
+        cap = 1;
+    for (int c = 0; c < IO_PART_NCOL; c++) {
+        p->col[c] = malloc(cap * sizeof(double));
+        if (!p->col[c]) {
+            io_part_free(p);
+            return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+        }
+    }
+    size_t pos = 0;
+    int line = 0;
+    while (pos < len) {
+        line++;
+        size_t eol = pos;
+        while (eol < len && text[eol] != '\n')
+            eol++;
+        size_t q = pos;
+        while (q < eol && is_blank(text[q]))
+            q++;
+        if (q == eol) { /* blank line: only allowed at the end */
+            pos = eol + 1;
+            continue;
+        }
+        if (expect_n >= 0 && p->n == (size_t)expect_n) {
+            enum sph_status st = sph_fail(err, SPH_EINPUT,
+                                          "%s:%d: more particle rows than the %ld expected", name,
+                                          line, expect_n);
+            io_part_free(p);
+            return st;
+        }
+        if (p->n == cap) {
+            cap *= 2;
+            for (int c = 0; c < IO_PART_NCOL; c++) {
+                double *np_ = realloc(p->col[c], cap * sizeof(double));
+                if (!np_) {
+                    io_part_free(p);
+                    return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+                }
+                p->col[c] = np_;
+            }
+        }
+        for (int c = 0; c < IO_PART_NCOL; c++) {
+            while (q < eol && is_blank(text[q]))
+                q++;
+            size_t t = q;
+            while (t < eol && !is_blank(text[t]))
+                t++;
+            if (t == q) {
+                enum sph_status st = sph_fail(err, SPH_EINPUT,
+                                              "%s:%d: %s: expected a real number, got end of line",
+                                              name, line, io_part_columns[c].key);
+                io_part_free(p);
+                return st;
+            }
+            double v;
+            int bad;
+            if (f32_mask & (1u << c)) {
+                float f;
+                bad = ftn_parse_f32(text + q, t - q, &f);
+                v = f;
+            } else {
+                bad = ftn_parse_f64(text + q, t - q, &v);
+            }
+            if (bad || !isfinite(v)) {
+                enum sph_status st =
+                    sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected a finite real number, got '%.*s'",
+                             name, line, io_part_columns[c].key, (int)(t - q), text + q);
+                io_part_free(p);
+                return st;
+            }
+            p->col[c][p->n] = v;
+            q = t;
+        }
+        p->n++;
+        pos = eol + 1;
+    }
+    if (expect_n >= 0 && p->n != (size_t)expect_n) {
+        enum sph_status st = sph_fail(err, SPH_EINPUT,
+                                      "%s:%d: expected %ld particle rows, found %zu", name,
+                                      line + 1, expect_n, p->n);
+        io_part_free(p);
+        return st;
+    }
+    return SPH_OK;
+}

@@ -1,0 +1,726 @@
+#include "case_legacy.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ld_reader.h"
+
+struct rd {
+    struct ld_reader r;
+    struct sph_case *c;
+    FILE *log;
+    struct sph_err *err;
+    int line; /* line of the record read last */
+};
+
+static void note(struct rd *x, int line, const char *fmt, ...) SPH_PRINTF(3, 4);
+static void note(struct rd *x, int line, const char *fmt, ...)
+{
+    if (!x->log)
+        return;
+    fprintf(x->log, "%s:%d: ", x->r.name, line);
+    va_list ap;
+    va_start(ap, fmt);
+    vfprintf(x->log, fmt, ap);
+    va_end(ap);
+    fputc('\n', x->log);
+}
+
+static void begin(struct rd *x) { ld_begin(&x->r); }
+
+static enum sph_status end(struct rd *x)
+{
+    x->line = x->r.read_line ? x->r.read_line : x->r.item_line;
+    if (x->r.kept)
+        note(x, x->line, "warning: %d value(s) not given (null or '/'): they keep their "
+                         "previous value",
+             x->r.kept);
+    ld_end(&x->r);
+    return SPH_OK;
+}
+
+/* Records of one to three values of one type. */
+static enum sph_status rd_int(struct rd *x, const char *f, int *v)
+{
+    begin(x);
+    enum sph_status st = ld_int(&x->r, f, v, x->err);
+    return st ? st : end(x);
+}
+
+static enum sph_status rd_f32(struct rd *x, const char *f, float *v)
+{
+    begin(x);
+    enum sph_status st = ld_f32(&x->r, f, v, x->err);
+    return st ? st : end(x);
+}
+
+static enum sph_status rd_f64(struct rd *x, const char *f, double *v)
+{
+    begin(x);
+    enum sph_status st = ld_f64(&x->r, f, v, x->err);
+    return st ? st : end(x);
+}
+
+static enum sph_status rd_2f32(struct rd *x, const char *f1, float *v1, const char *f2, float *v2)
+{
+    begin(x);
+    enum sph_status st;
+    if ((st = ld_f32(&x->r, f1, v1, x->err)) || (st = ld_f32(&x->r, f2, v2, x->err)))
+        return st;
+    return end(x);
+}
+
+static enum sph_status rd_2f64(struct rd *x, const char *f1, double *v1, const char *f2, double *v2)
+{
+    begin(x);
+    enum sph_status st;
+    if ((st = ld_f64(&x->r, f1, v1, x->err)) || (st = ld_f64(&x->r, f2, v2, x->err)))
+        return st;
+    return end(x);
+}
+
+#define TRY(expr)                                                                                 \
+    do {                                                                                          \
+        enum sph_status st_ = (expr);                                                             \
+        if (st_)                                                                                  \
+            return st_;                                                                           \
+    } while (0)
+
+/* "name:line: field: expected what, got 'value'" */
+static enum sph_status bad_int(struct rd *x, const char *field, const char *what, int v)
+{
+    return sph_fail(x->err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%d'", x->r.name, x->line,
+                    field, what, v);
+}
+
+static enum sph_status bad_real(struct rd *x, const char *field, const char *what, double v)
+{
+    return sph_fail(x->err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%.9g'", x->r.name, x->line,
+                    field, what, v);
+}
+
+/* Reals must be finite everywhere; positive where a size is asked for. */
+static enum sph_status finite(struct rd *x, const char *field, double v)
+{
+    return isfinite(v) ? SPH_OK : bad_real(x, field, "a finite number", v);
+}
+
+static enum sph_status positive(struct rd *x, const char *field, double v)
+{
+    return isfinite(v) && v > 0 ? SPH_OK : bad_real(x, field, "a number > 0", v);
+}
+
+/* ------------------------------------------------------------------ */
+/* sub-grammars                                                        */
+
+static enum sph_status read_wall(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    struct case_wall *w = CASE_PUSH(c->walls);
+    if (!w)
+        return sph_fail(x->err, SPH_EFAIL, "out of memory");
+    TRY(rd_f64(x, "wall position (Xwall)", &w->x));
+    w->line = x->line;
+    TRY(finite(x, "wall position (Xwall)", w->x));
+    TRY(rd_f64(x, "wall top (Zwall)", &w->ztop));
+    TRY(finite(x, "wall top (Zwall)", w->ztop));
+    return SPH_OK;
+}
+
+static enum sph_status read_rect(struct rd *x, struct case_obstacle *o)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_int(x, "obstacle kind", &o->kind));
+    if (c->boundary == 1 && o->kind == 1)
+        return bad_int(x, "obstacle kind", "2 (hollow): solid obstacles need dynamic boundaries",
+                       o->kind);
+    if (o->kind != 1 && o->kind != 2)
+        return bad_int(x, "obstacle kind", "1 (solid) or 2 (hollow)", o->kind);
+    TRY(rd_int(x, "obstacle point density (ndens)", &o->ndens));
+    if (o->ndens < 1)
+        return bad_int(x, "obstacle point density (ndens)", "an integer >= 1", o->ndens);
+    TRY(rd_2f64(x, "obstacle XMin", &o->xmin, "obstacle XMax", &o->xmax));
+    TRY(finite(x, "obstacle XMin", o->xmin));
+    TRY(finite(x, "obstacle XMax", o->xmax));
+    TRY(rd_2f64(x, "obstacle ZMin", &o->zmin, "obstacle ZMax", &o->zmax));
+    TRY(finite(x, "obstacle ZMin", o->zmin));
+    TRY(finite(x, "obstacle ZMax", o->zmax));
+    TRY(rd_f32(x, "obstacle side inclination", &o->slope_deg));
+    TRY(finite(x, "obstacle side inclination", o->slope_deg));
+    return SPH_OK;
+}
+
+static enum sph_status read_trapezoid(struct rd *x, struct case_obstacle *o)
+{
+    static const char *const names[4][2] = {
+        {"trapezoid foot-left x", "trapezoid foot-left z"},
+        {"trapezoid top-left x", "trapezoid top-left z"},
+        {"trapezoid top-right x", "trapezoid top-right z"},
+        {"trapezoid foot-right x", "trapezoid foot-right z"},
+    };
+    for (int k = 0; k < 4; k++) {
+        TRY(rd_2f32(x, names[k][0], &o->tx[k], names[k][1], &o->tz[k]));
+        TRY(finite(x, names[k][0], o->tx[k]));
+        TRY(finite(x, names[k][1], o->tz[k]));
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_obstacles(struct rd *x, int *answer)
+{
+    struct sph_case *c = x->c;
+    int more = 0;
+    TRY(rd_int(x, "add obstacle", &more));
+    *answer = more;
+    while (more == 1) {
+        struct case_obstacle *o = CASE_PUSH(c->obstacles);
+        if (!o)
+            return sph_fail(x->err, SPH_EFAIL, "out of memory");
+        TRY(rd_int(x, "obstacle shape", &o->shape));
+        o->line = x->line;
+        if (o->shape == OBST_RECT)
+            TRY(read_rect(x, o));
+        else if (o->shape == OBST_TRAPEZOID)
+            TRY(read_trapezoid(x, o));
+        else
+            return bad_int(x, "obstacle shape", "1 (rectangular) or 2 (trapezoid)", o->shape);
+        c->last_obstacle_shape = o->shape;
+        TRY(rd_int(x, "add another obstacle", &more));
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_wavemaker(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    struct case_wavemaker *w = CASE_PUSH(c->wavemakers);
+    if (!w)
+        return sph_fail(x->err, SPH_EFAIL, "out of memory");
+    TRY(rd_int(x, "paddle type", &w->type));
+    w->line = x->line;
+    if (w->type < 1 || w->type > 3)
+        return bad_int(x, "paddle type", "1 (piston), 2 (piston-flap) or 3 (prescribed motion)",
+                       w->type);
+    TRY(rd_f32(x, "paddle mean position (X_PaddleCentre)", &w->x_centre));
+    if (w->type == 2) {
+        TRY(rd_f32(x, "still-water level at the paddle", &w->swl));
+        TRY(rd_f32(x, "flap hinge depth", &w->flap_length));
+    } else if (w->type == 3) {
+        begin(x);
+        TRY(ld_char(&x->r, "paddle motion file", w->file_name, sizeof w->file_name, x->err));
+        end(x);
+        TRY(rd_f32(x, "still-water level at the paddle", &w->swl));
+    } else {
+        strcpy(w->file_name, "noPaddleFileName");
+    }
+    TRY(rd_2f64(x, "paddle ZMin", &w->zmin, "paddle ZMax", &w->zmax));
+    TRY(rd_f32(x, "paddle start time", &w->t_start));
+    TRY(rd_int(x, "number of wave components (Nfreq)", &w->nfreq));
+    if (w->nfreq < 0)
+        w->nfreq = 0;
+    if (w->nfreq > 0) {
+        w->freq = calloc((size_t)w->nfreq, sizeof *w->freq);
+        if (!w->freq)
+            return sph_fail(x->err, SPH_EFAIL, "out of memory");
+    }
+    for (int n = 0; n < w->nfreq; n++) {
+        struct case_wave_component *f = &w->freq[n];
+        if (w->type == 1)
+            TRY(rd_f32(x, "wave amplitude", &f->amplitude));
+        else
+            TRY(rd_f32(x, "paddle stroke", &f->stroke));
+        TRY(rd_f32(x, "wave period", &f->period));
+        TRY(rd_f32(x, "wave phase", &f->phase));
+        TRY(rd_f32(x, "wave start time (twinitial)", &f->t_initial));
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_gate(struct rd *x)
+{
+    struct case_gate *g = CASE_PUSH(x->c->gates);
+    if (!g)
+        return sph_fail(x->err, SPH_EFAIL, "out of memory");
+    TRY(rd_f64(x, "gate position", &g->x));
+    g->line = x->line;
+    TRY(finite(x, "gate position", g->x));
+    TRY(rd_2f64(x, "gate ZMin", &g->zmin, "gate ZMax", &g->zmax));
+    TRY(finite(x, "gate ZMin", g->zmin));
+    TRY(finite(x, "gate ZMax", g->zmax));
+    TRY(rd_2f32(x, "gate velocity x", &g->vx, "gate velocity z", &g->vz));
+    TRY(rd_f32(x, "gate start time", &g->t_start));
+    return SPH_OK;
+}
+
+static enum sph_status read_body(struct rd *x)
+{
+    struct case_body *b = CASE_PUSH(x->c->bodies);
+    if (!b)
+        return sph_fail(x->err, SPH_EFAIL, "out of memory");
+    TRY(rd_int(x, "floating body type", &b->type));
+    b->line = x->line;
+    if (b->type == 4)
+        return bad_int(x, "floating body type",
+                       "1 (square) or 2 (antifer): type 4 is the legacy's 'write your own'",
+                       b->type);
+    if (b->type != BODY_SQUARE && b->type != BODY_ANTIFER)
+        return bad_int(x, "floating body type", "1 (square) or 2 (antifer)", b->type);
+    if (b->type == BODY_SQUARE) {
+        TRY(rd_2f32(x, "body width", &b->xdim, "body height", &b->zdim));
+    } else {
+        begin(x);
+        TRY(ld_f32(&x->r, "antifer bottom width", &b->antifer_bottom, x->err));
+        TRY(ld_f32(&x->r, "antifer top width", &b->antifer_top, x->err));
+        TRY(ld_f32(&x->r, "antifer height", &b->antifer_height, x->err));
+        end(x);
+    }
+    TRY(rd_f32(x, "body specific weight", &b->specific_weight));
+    TRY(rd_2f32(x, "body bottom-left x", &b->x_bottom_left, "body bottom-left z",
+                &b->z_bottom_left));
+    TRY(rd_2f32(x, "centre-of-gravity shift x", &b->x_cog_shift, "centre-of-gravity shift z",
+                &b->z_cog_shift));
+    TRY(rd_2f32(x, "body velocity u", &b->u, "body velocity w", &b->w));
+    TRY(rd_2f32(x, "body angle", &b->angle_deg, "body angular velocity", &b->omega));
+    TRY(rd_f32(x, "body friction coefficient", &b->friction));
+    return SPH_OK;
+}
+
+static enum sph_status read_bodies(struct rd *x)
+{
+    int more = 0;
+    TRY(rd_int(x, "add floating body", &more));
+    x->c->body_answer = more;
+    while (more == 1) {
+        TRY(read_body(x));
+        TRY(rd_int(x, "add another floating body", &more));
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_gates(struct rd *x)
+{
+    int more = 0;
+    TRY(rd_int(x, "add gate", &more));
+    x->c->gate_answer = more;
+    while (more == 1) {
+        TRY(read_gate(x));
+        TRY(rd_int(x, "add another gate", &more));
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_fill(struct rd *x, struct case_fill *f)
+{
+    TRY(rd_2f64(x, "fill XMin", &f->xmin, "fill XMax", &f->xmax));
+    f->line = x->line;
+    TRY(finite(x, "fill XMin", f->xmin));
+    TRY(finite(x, "fill XMax", f->xmax));
+    if (f->xmin > f->xmax)
+        note(x, x->line, "warning: fill XMin %.9g is beyond XMax %.9g: the region adds no "
+                         "particles",
+             f->xmin, f->xmax);
+    const struct sph_case *c = x->c;
+    if (c->geometry == GEOM_BOX && (f->xmax < 0 || f->xmin > c->lx))
+        return sph_fail(x->err, SPH_EINPUT,
+                        "%s:%d: fill XMin, XMax: expected a range that overlaps the box "
+                        "[0, %.9g], got '%.9g, %.9g'",
+                        x->r.name, x->line, (double)c->lx, f->xmin, f->xmax);
+    TRY(rd_2f64(x, "fill ZMin", &f->zmin, "fill ZMax", &f->zmax));
+    TRY(finite(x, "fill ZMin", f->zmin));
+    TRY(finite(x, "fill ZMax", f->zmax));
+    if (f->zmin > f->zmax)
+        note(x, x->line, "warning: fill ZMin %.9g is above ZMax %.9g (rows start at the "
+                         "floor whatever ZMin says, up to ZMax)",
+             f->zmin, f->zmax);
+    if (c->geometry == GEOM_BOX && (f->zmax < 0 || f->zmin > c->lz))
+        return sph_fail(x->err, SPH_EINPUT,
+                        "%s:%d: fill ZMin, ZMax: expected a range that overlaps the box "
+                        "[0, %.9g], got '%.9g, %.9g'",
+                        x->r.name, x->line, (double)c->lz, f->zmin, f->zmax);
+    return SPH_OK;
+}
+
+static enum sph_status read_box_fluid(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_int(x, "initial condition", &c->initial));
+    c->line.initial = x->line;
+    switch (c->initial) {
+    case INIT_FILL: {
+        TRY(rd_int(x, "correct boundary pressure", &c->correct_pressure));
+        int more = 1;
+        while (more == 1) {
+            struct case_fill *f = CASE_PUSH(c->fills);
+            if (!f)
+                return sph_fail(x->err, SPH_EFAIL, "out of memory");
+            TRY(read_fill(x, f));
+            TRY(rd_int(x, "fill another region", &more));
+        }
+        break;
+    }
+    case INIT_SET: {
+        int number = 0;
+        TRY(rd_int(x, "number of particles", &number));
+        if (number < 0)
+            return bad_int(x, "number of particles", "a count >= 0", number);
+        for (int i = 0; i < number; i++) {
+            struct case_set_particle *p = CASE_PUSH(c->set_particles);
+            if (!p)
+                return sph_fail(x->err, SPH_EFAIL, "out of memory");
+            TRY(rd_2f64(x, "particle x", &p->x, "particle z", &p->z));
+            TRY(finite(x, "particle x", p->x));
+            TRY(finite(x, "particle z", p->z));
+            TRY(rd_2f32(x, "particle u", &p->u, "particle w", &p->w));
+        }
+        break;
+    }
+    case INIT_DROP:
+        TRY(rd_2f64(x, "drop centre x", &c->drop.xc, "drop centre z", &c->drop.zc));
+        c->drop.line = x->line;
+        TRY(finite(x, "drop centre x", c->drop.xc));
+        TRY(finite(x, "drop centre z", c->drop.zc));
+        TRY(rd_f64(x, "drop radius", &c->drop.radius));
+        TRY(positive(x, "drop radius", c->drop.radius));
+        TRY(rd_2f32(x, "drop velocity u", &c->drop.u, "drop velocity w", &c->drop.w));
+        break;
+    default:
+        return bad_int(x, "initial condition", "1 (set), 2 (fill) or 3 (drop)", c->initial);
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_periodic(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    begin(x);
+    TRY(ld_int(&x->r, "periodic x", &c->periodic[0], x->err));
+    TRY(ld_int(&x->r, "periodic y", &c->periodic[1], x->err));
+    TRY(ld_int(&x->r, "periodic z", &c->periodic[2], x->err));
+    end(x);
+    static const char *const axis[3] = {"periodic x", "periodic y", "periodic z"};
+    if (c->geometry == GEOM_BEACH && (c->periodic[0] == 1 || c->periodic[2] == 1))
+        return bad_int(x, c->periodic[0] == 1 ? axis[0] : axis[2],
+                       "0: a beach cannot be periodic in x or z", 1);
+    for (int k = 0; k < 3; k++)
+        if (c->periodic[k] != 0 && c->periodic[k] != 1)
+            return bad_int(x, axis[k], "0 or 1", c->periodic[k]);
+    return SPH_OK;
+}
+
+static enum sph_status read_spacing(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_2f64(x, "spacing dx", &c->dx, "spacing dz", &c->dz));
+    c->line.spacing = x->line;
+    TRY(positive(x, "spacing dx", c->dx));
+    TRY(positive(x, "spacing dz", c->dz));
+    /* at least one particle spacing inside the walls */
+    if (lround(c->lx / c->dx) < 2)
+        return sph_fail(x->err, SPH_EINPUT,
+                        "%s:%d: spacing dx: expected at most half the box length %.9g, got "
+                        "'%.9g': the box is too small for one particle",
+                        x->r.name, x->line, (double)c->lx, c->dx);
+    if (lround(c->lz / c->dz) < 2)
+        return sph_fail(x->err, SPH_EINPUT,
+                        "%s:%d: spacing dz: expected at most half the box height %.9g, got "
+                        "'%.9g': the box is too small for one particle",
+                        x->r.name, x->line, (double)c->lz, c->dz);
+    return SPH_OK;
+}
+
+static enum sph_status read_dimensions(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_2f32(x, "domain length LX", &c->lx, "domain height LZ", &c->lz));
+    c->line.box = x->line;
+    TRY(positive(x, "domain length LX", c->lx));
+    TRY(positive(x, "domain height LZ", c->lz));
+    return SPH_OK;
+}
+
+static enum sph_status read_box(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(read_dimensions(x));
+    TRY(read_spacing(x));
+    TRY(rd_f32(x, "floor inclination", &c->slope_deg));
+    TRY(finite(x, "floor inclination", c->slope_deg));
+    TRY(read_periodic(x));
+    int more = 0;
+    TRY(rd_int(x, "add wall", &more));
+    c->wall_answer = more;
+    while (more == 1) {
+        TRY(read_wall(x));
+        TRY(rd_int(x, "add another wall", &more));
+    }
+    TRY(read_obstacles(x, &c->obstacle_answer));
+    TRY(rd_int(x, "add wavemaker", &more));
+    c->wavemaker_answer = more;
+    while (more == 1) {
+        TRY(read_wavemaker(x));
+        TRY(rd_int(x, "add another wavemaker", &more));
+    }
+    TRY(read_gates(x));
+    TRY(read_bodies(x));
+    return read_box_fluid(x);
+}
+
+static enum sph_status read_beach_fill(struct rd *x, struct case_fill *f)
+{
+    return read_fill(x, f);
+}
+
+static enum sph_status read_beach(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(read_dimensions(x));
+    TRY(rd_2f64(x, "spacing dx", &c->dx, "spacing dz", &c->dz));
+    c->line.spacing = x->line;
+    TRY(positive(x, "spacing dx", c->dx));
+    TRY(positive(x, "spacing dz", c->dz));
+    TRY(rd_f32(x, "length of the flat bed", &c->flat_length));
+    TRY(finite(x, "length of the flat bed", c->flat_length));
+    TRY(rd_f32(x, "beach slope", &c->slope_deg));
+    TRY(finite(x, "beach slope", c->slope_deg));
+    TRY(read_periodic(x));
+    TRY(rd_int(x, "add wavemaker (no left wall)", &c->wavemaker_answer));
+    TRY(read_obstacles(x, &c->obstacle_answer));
+    if (c->wavemaker_answer == 1) {
+        int more = 1;
+        while (more == 1) {
+            TRY(read_wavemaker(x));
+            TRY(rd_int(x, "add another wavemaker", &more));
+        }
+    }
+    TRY(read_gates(x));
+    TRY(rd_int(x, "add sliding wedge", &c->wedge_answer));
+    if (c->wedge_answer == 1) {
+        if (c->wavemaker_answer == 1)
+            return bad_int(x, "add sliding wedge", "0: a wedge cannot be combined with a wavemaker",
+                           c->wedge_answer);
+        struct case_wedge *w = &c->wedge;
+        c->has_wedge = 1;
+        w->line = x->line;
+        TRY(rd_f32(x, "wedge top above still water", &w->big_delta));
+        TRY(rd_f32(x, "wedge specific weight", &w->specific_weight));
+        begin(x);
+        TRY(ld_f32(&x->r, "wedge length", &w->length, x->err));
+        TRY(ld_f32(&x->r, "wedge height", &w->height, x->err));
+        TRY(ld_f32(&x->r, "wedge width", &w->width, x->err));
+        end(x);
+        if (c->boundary == 1) {
+            TRY(rd_2f64(x, "wedge spacing dx", &w->dxw, "wedge spacing dz", &w->dzw));
+            TRY(positive(x, "wedge spacing dx", w->dxw));
+            TRY(positive(x, "wedge spacing dz", w->dzw));
+        } else {
+            w->dxw = c->dx;
+            w->dzw = c->dz;
+        }
+    }
+    TRY(read_bodies(x));
+    TRY(rd_int(x, "fill the flat region", &c->fill_flat));
+    if (c->fill_flat == 1)
+        TRY(read_beach_fill(x, &c->beach_flat));
+    TRY(rd_int(x, "fill the sloping region", &c->fill_slope));
+    if (c->fill_slope == 1)
+        TRY(read_beach_fill(x, &c->beach_slope));
+    TRY(rd_int(x, "add solitary wave", &c->add_wave));
+    if (c->add_wave == 1) {
+        struct case_solitary_wave *w = &c->wave;
+        TRY(rd_2f64(x, "wave XMin", &w->xmin, "wave XMax", &w->xmax));
+        w->line = x->line;
+        TRY(rd_2f32(x, "wave YMin", &w->ymin, "wave YMax", &w->ymax));
+        TRY(rd_f64(x, "wave ZMin", &w->zmin));
+        TRY(rd_f32(x, "wave depth", &w->depth));
+        TRY(rd_f32(x, "wave amplitude", &w->amplitude));
+        TRY(rd_f32(x, "wave crest position", &w->x_crest));
+    }
+    return SPH_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* top level                                                           */
+
+static enum sph_status read_options(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_int(x, "start option (i_restartRun)", &c->restart));
+    if (c->restart < 0 || c->restart > 3)
+        return bad_int(x, "start option (i_restartRun)",
+                       "0 (new), 1 (restart), 2 (new with checkpoints) or 3 (restart with "
+                       "checkpoints)",
+                       c->restart);
+    TRY(rd_int(x, "kernel (i_kernel)", &c->kernel));
+    c->line.kernel = x->line;
+    if (c->kernel != 1 && c->kernel != 2 && c->kernel != 3 && c->kernel != 5)
+        note(x, x->line, "warning: kernel %d is not 1, 2, 3 or 5: no solver kernel matches it",
+             c->kernel);
+    TRY(rd_int(x, "time stepping (i_algorithm)", &c->integrator));
+    c->line.integrator = x->line;
+    if (c->integrator < 1 || c->integrator > 4)
+        note(x, x->line, "warning: time stepping %d is not 1-4: the legacy makefile treats it "
+                         "as Beeman",
+             c->integrator);
+    if (c->integrator == 2) {
+        TRY(rd_int(x, "Verlet period (ndt_VerletPerform)", &c->verlet_period));
+        if (c->verlet_period < 1)
+            return bad_int(x, "Verlet period (ndt_VerletPerform)", "a number of steps >= 1",
+                           c->verlet_period);
+    }
+    TRY(rd_int(x, "density filter (i_densityFilter)", &c->density_filter));
+    c->line.filter = x->line;
+    if (c->density_filter < 0 || c->density_filter > 2)
+        note(x, x->line, "warning: density filter %d is not 0, 1 or 2: no filter will be used",
+             c->density_filter);
+    if (c->density_filter > 0) {
+        TRY(rd_int(x, "filter period (ndt_FilterPerform)", &c->filter_period));
+        if (c->filter_period < 1)
+            return bad_int(x, "filter period (ndt_FilterPerform)", "a number of steps >= 1",
+                           c->filter_period);
+    }
+    TRY(rd_int(x, "kernel correction (i_kernelcorrection)", &c->kernel_correction));
+    c->line.kernel_correction = x->line;
+    if (c->kernel_correction < 0 || c->kernel_correction > 2)
+        note(x, x->line, "warning: kernel correction %d is not 0, 1 or 2: no solver variant "
+                         "matches it",
+             c->kernel_correction);
+    TRY(rd_int(x, "viscosity (i_viscos)", &c->viscosity));
+    c->line.viscosity = x->line;
+    if (c->viscosity < 1 || c->viscosity > 3)
+        note(x, x->line, "warning: viscosity %d is not 1, 2 or 3: the legacy makefile selects "
+                         "laminar + SPS",
+             c->viscosity);
+    TRY(rd_f32(x, "viscosity value", &c->viscosity_value));
+    TRY(finite(x, "viscosity value", c->viscosity_value));
+    TRY(rd_int(x, "vorticity output (i_vort)", &c->vorticity));
+    TRY(rd_int(x, "equation of state (i_EoS)", &c->eos));
+    c->line.eos = x->line;
+    if (c->eos < 1 || c->eos > 3)
+        return bad_int(x, "equation of state (i_EoS)", "1 (Tait), 2 (ideal gas) or 3 (Morris)",
+                       c->eos);
+    TRY(rd_f32(x, "maximum depth (h_SWL)", &c->h_swl));
+    TRY(finite(x, "maximum depth (h_SWL)", c->h_swl));
+    if (c->eos == 1 || c->eos == 3) {
+        if (!(c->h_swl > 0))
+            return bad_real(x, "maximum depth (h_SWL)", "a depth > 0", c->h_swl);
+        TRY(rd_f32(x, "speed-of-sound coefficient", &c->sound_coef));
+        TRY(positive(x, "speed-of-sound coefficient", c->sound_coef));
+    } else {
+        TRY(rd_f32(x, "initial thermal energy (TE0)", &c->thermal_energy));
+        note(x, x->line, "warning: with the ideal-gas equation of state the legacy generator "
+                         "leaves B = 0, so the fluid gets infinite density (IPART holds "
+                         "Infinity and NaN); the file is written as the legacy wrote it");
+    }
+    TRY(rd_int(x, "boundary condition (iBC)", &c->boundary));
+    c->line.boundary = x->line;
+    if (c->boundary != 1 && c->boundary != 2)
+        return bad_int(x, "boundary condition (iBC)", "1 (repulsive) or 2 (dynamic)",
+                       c->boundary);
+    if (c->boundary == 1) {
+        TRY(rd_f32(x, "wall viscosity", &c->wall_viscosity));
+        TRY(finite(x, "wall viscosity", c->wall_viscosity));
+    } else {
+        TRY(rd_int(x, "dynamic-boundary correction period (ndt_DBCPerform)", &c->dbc_period));
+        if (c->dbc_period == 0)
+            c->dbc_period = 1;
+        if (c->dbc_period < 0)
+            return bad_int(x, "dynamic-boundary correction period (ndt_DBCPerform)",
+                           "a number of steps >= 1 (1 = no correction)", c->dbc_period);
+        if (c->integrator == 2 && c->dbc_period != 1)
+            return bad_int(x, "dynamic-boundary correction period (ndt_DBCPerform)",
+                           "1: the correction does not work with the Verlet algorithm",
+                           c->dbc_period);
+    }
+    TRY(rd_int(x, "geometry", &c->geometry));
+    c->line.geometry = x->line;
+    if (c->geometry < 1 || c->geometry > 3)
+        return bad_int(x, "geometry", "1 (box), 2 (beach) or 3 (external geometry file)",
+                       c->geometry);
+    if (c->geometry != GEOM_EXTERNAL) {
+        TRY(rd_int(x, "fluid lattice", &c->lattice));
+        c->line.lattice = x->line;
+        if (c->lattice != 1 && c->lattice != 2)
+            note(x, x->line, "warning: lattice %d is neither 1 (SC) nor 2 (BCC): the legacy "
+                             "places SC points with half the mass",
+                 c->lattice);
+    }
+    return SPH_OK;
+}
+
+static enum sph_status read_times(struct rd *x)
+{
+    struct sph_case *c = x->c;
+    TRY(rd_2f32(x, "end time (tmax)", &c->tmax, "output interval (out)", &c->out));
+    c->line.out = x->line;
+    TRY(positive(x, "end time (tmax)", c->tmax));
+    TRY(positive(x, "output interval (out)", c->out));
+    TRY(rd_f32(x, "first output time (trec_ini)", &c->trec_ini));
+    TRY(finite(x, "first output time (trec_ini)", c->trec_ini));
+    begin(x);
+    TRY(ld_f32(&x->r, "detailed-output interval", &c->dtrec_det, x->err));
+    TRY(ld_f32(&x->r, "detailed-output start", &c->t_sta_det, x->err));
+    TRY(ld_f32(&x->r, "detailed-output end", &c->t_end_det, x->err));
+    end(x);
+    begin(x);
+    TRY(ld_f32(&x->r, "time step (dt)", &c->dt, x->err));
+    TRY(ld_int(&x->r, "variable time step (i_var_dt)", &c->variable_dt, x->err));
+    end(x);
+    c->line.time_step = x->line;
+    TRY(positive(x, "time step (dt)", c->dt));
+    TRY(rd_f32(x, "CFL number", &c->cfl));
+    TRY(positive(x, "CFL number", c->cfl));
+    TRY(rd_f32(x, "smoothing-length coefficient", &c->h_coefficient));
+    c->line.coefficient = x->line;
+    TRY(positive(x, "smoothing-length coefficient", c->h_coefficient));
+    TRY(rd_int(x, "Riemann solver (iRiemannSolver)", &c->riemann));
+    c->line.riemann = x->line;
+    if (c->riemann < 0 || c->riemann > 2)
+        return bad_int(x, "Riemann solver (iRiemannSolver)",
+                       "0 (none), 1 (conservative) or 2 (non-conservative)", c->riemann);
+    if (c->riemann > 0) {
+        if (c->viscosity == 1)
+            return bad_int(x, "Riemann solver (iRiemannSolver)",
+                           "0: a Riemann solver cannot be combined with artificial viscosity",
+                           c->riemann);
+        if (c->density_filter > 0)
+            note(x, x->line, "note: a Riemann solver is used, so the density filter is "
+                             "switched off");
+        begin(x);
+        TRY(ld_int(&x->r, "TVD switch (iTVD)", &c->tvd, x->err));
+        TRY(ld_f32(&x->r, "slope limiter (beta_lim)", &c->beta_lim, x->err));
+        end(x);
+    }
+    TRY(rd_int(x, "compiler", &c->compiler));
+    note(x, x->line, "note: the compiler choice (%d) is ignored: sphsolve is built with "
+                     "CMake (sph_options.h replaces SPHYSICS.mak)",
+         c->compiler);
+    TRY(rd_int(x, "position precision", &c->precision));
+    c->line.precision = x->line;
+    if (c->precision != 1 && c->precision != 2)
+        return bad_int(x, "position precision", "1 (single) or 2 (double)", c->precision);
+    return SPH_OK;
+}
+
+enum sph_status case_read_legacy(const char *text, size_t len, const char *name,
+                                 struct sph_case *c, FILE *log, struct sph_err *err)
+{
+    struct rd x;
+    memset(&x, 0, sizeof x);
+    case_init(c);
+    snprintf(c->source, sizeof c->source, "%s", name);
+    ld_init(&x.r, c->source, text, len);
+    x.c = c;
+    x.log = log;
+    x.err = err;
+    TRY(read_options(&x));
+    if (c->geometry == GEOM_BOX)
+        TRY(read_box(&x));
+    else if (c->geometry == GEOM_BEACH)
+        TRY(read_beach(&x));
+    TRY(read_times(&x));
+    if (!ld_at_eof(&x.r))
+        note(&x, x.r.line, "note: lines after the precision record are ignored");
+    return SPH_OK;
+}

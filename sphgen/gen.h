@@ -1,0 +1,72 @@
+/* The generator: turns a case model into particles and the data of the
+ * files the solver reads. Arithmetic follows the legacy SPHYSICSgen_2D
+ * operation for operation (GENERATOR_SPEC.md §4-§5), in the legacy's mix
+ * of float and double, so the files come out byte-identical. */
+#ifndef SPH_GEN_H
+#define SPH_GEN_H
+
+#include <stddef.h>
+
+#include "case.h"
+#include "io_normals.h"
+#include "io_objects.h"
+#include "sph_error.h"
+
+/* Particles in creation order (structure of arrays). prev/next are the
+ * 1-based neighbours along a wall for repulsive boundaries (0 = use the
+ * default rule of GENERATOR_SPEC.md §5.12). */
+struct gen_particles {
+    size_t n, cap;
+    double *x, *z;
+    float *u, *w, *rho, *p, *m;
+    int *prev, *next;
+};
+
+struct gen {
+    const struct sph_case *c;
+
+    /* constants and derived quantities (GENERATOR_SPEC.md §4.1-§4.2) */
+    float g, pi;
+    float rho0, gamma, expont, B, coef, te0;
+    float vnorm_mass;
+    float h, eps;
+    float beta; /* box floor slope, radians */
+    double dx, dz;
+    int N, L; /* box length and height in spacings */
+
+    struct gen_particles p;
+    int nbf, nbfm, nb; /* ends of the fixed, moving and floating boundary ranges */
+
+    /* feature-file contents */
+    struct sph_obstacle_file obstacle_file;
+    struct sph_gate_file gate_file;
+
+    /* the box of the last fill region, for the boundary pressure */
+    double fill_xmin, fill_xmax, fill_zmin, fill_zmax;
+};
+
+/* Runs the generator. Refuses (SPH_EINPUT, "source:line: feature is not
+ * supported yet") what it cannot generate yet, before producing anything. */
+enum sph_status gen_run(struct gen *g, const struct sph_case *c, struct sph_err *err);
+void gen_free(struct gen *g);
+
+/* pieces, one file each */
+enum sph_status gen_check_supported(const struct sph_case *c, struct sph_err *err);
+void gen_derive(struct gen *g);
+/* Appends a particle (state zero) and returns its 1-based index, or 0 when
+ * out of memory. */
+int gen_emit(struct gen *g, double x, double z, float u, float w);
+void gen_hydrostatic(struct gen *g, int nn, double zzmax);
+int gen_container(struct gen *g);
+int gen_wall(struct gen *g, const struct case_wall *w);
+int gen_obstacle_rect(struct gen *g, const struct case_obstacle *o);
+int gen_obstacle_trapezoid(struct gen *g, const struct case_obstacle *o);
+int gen_gate(struct gen *g, const struct case_gate *gt);
+int gen_fill(struct gen *g, const struct case_fill *f);
+int gen_set(struct gen *g);
+int gen_drop(struct gen *g);
+void gen_boundary_state(struct gen *g);
+/* Normals of the repulsive boundary particles; rows has g->nb entries. */
+void gen_normals(const struct gen *g, struct sph_normal *rows);
+
+#endif

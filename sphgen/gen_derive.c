@@ -1,0 +1,83 @@
+/* Constants derived from the case (GENERATOR_SPEC.md §4.1, §4.2). All in
+ * single precision, evaluated left to right, as the legacy does. */
+#include <math.h>
+
+#include "gen.h"
+
+void gen_derive(struct gen *g)
+{
+    const struct sph_case *c = g->c;
+    g->g = 9.81f;
+    g->pi = 4.0f * atanf(1.0f);
+    g->dx = c->dx;
+    g->dz = c->dz;
+    g->eps = 0.5f;
+    g->vnorm_mass = c->lattice == 1 ? 1.0f : 0.5f;
+    if (c->eos == 1 || c->eos == 3) {
+        g->rho0 = 1000.0f;
+        g->gamma = 7.0f;
+        g->expont = 1.0f / g->gamma;
+        g->coef = c->sound_coef;
+        float coef2 = g->coef * g->coef;
+        /* B = c0^2 rho0 / gamma with c0 = coef sqrt(g h_SWL); the f32
+         * rounding of each product is what the legacy writes (280285.719) */
+        g->B = coef2 * g->rho0 * g->g * c->h_swl / 7.0f;
+        g->te0 = 0.0f;
+    } else { /* ideal gas: the legacy never sets B */
+        g->rho0 = 1.0f;
+        g->gamma = 1.4f;
+        g->expont = 1.0f / 1.4f;
+        g->B = 0.0f;
+        g->coef = 0.0f;
+        g->te0 = c->thermal_energy;
+    }
+    /* h in double, rounded once to float */
+    g->h = (float)((double)c->h_coefficient * sqrt(c->dx * c->dx + c->dz * c->dz));
+    /* box floor slope: (beta_deg*pi)/180 in f32 */
+    g->beta = c->slope_deg * g->pi / 180;
+    g->N = (int)lround((double)c->lx / c->dx);
+    g->L = (int)lround((double)c->lz / c->dz);
+}
+
+void gen_hydrostatic(struct gen *g, int nn, double zzmax)
+{
+    size_t i = (size_t)nn - 1;
+    /* GENERATOR_SPEC.md §4.3: the exponent is the f32 1/7 promoted */
+    g->p.rho[i] = (float)(g->rho0 * pow(1.0f + (double)(g->rho0 * g->g) * (zzmax - g->p.z[i]) / g->B,
+                                        (double)g->expont));
+    g->p.p[i] = g->B * (powf(g->p.rho[i] / g->rho0, g->gamma) - 1.0f);
+    g->p.m[i] = (float)((double)(g->vnorm_mass * g->p.rho[i]) * g->dx * g->dz);
+}
+
+/* Density, pressure and mass of the boundary particles 1..nb, applied once
+ * all particles exist (GENERATOR_SPEC.md §4.4). */
+void gen_boundary_state(struct gen *g)
+{
+    const struct sph_case *c = g->c;
+    struct gen_particles *p = &g->p;
+    float dr = (float)(g->dx * g->dz);
+    int correct = c->geometry == GEOM_BEACH ||
+                  (c->initial == INIT_FILL && c->correct_pressure == 1);
+    for (int nn = 1; nn <= g->nb; nn++) {
+        size_t i = (size_t)nn - 1;
+        if (correct) {
+            if (p->x[i] <= g->fill_xmax && p->x[i] >= g->fill_xmin && p->z[i] <= g->fill_zmax &&
+                p->z[i] >= g->fill_zmin)
+                p->rho[i] = (float)(g->rho0 * pow(1.0f + (double)(g->rho0 * g->g) *
+                                                             (g->fill_zmax - p->z[i]) / g->B,
+                                                  (double)g->expont));
+            else
+                p->rho[i] = g->rho0;
+            p->p[i] = g->B * (powf(p->rho[i] / g->rho0, g->gamma) - 1.0f);
+        } else {
+            p->rho[i] = g->rho0;
+            p->p[i] = 0.0f;
+        }
+        if (c->boundary == 1)
+            p->m[i] = p->rho[i] * dr;
+        else if (nn <= g->nbfm)
+            p->m[i] = 0.5f * p->rho[i] * dr; /* two staggered layers */
+        else
+            p->m[i] = p->rho[i] * dr; /* floating bodies: one layer */
+    }
+}

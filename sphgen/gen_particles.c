@@ -1,0 +1,63 @@
+#include <stdlib.h>
+#include <string.h>
+
+#include "gen.h"
+
+static int grow(struct gen_particles *p)
+{
+    size_t cap = p->cap ? 2 * p->cap : 4096;
+#define GROW(field)                                                                               \
+    do {                                                                                          \
+        void *q = realloc(p->field, cap * sizeof *p->field);                                      \
+        if (!q)                                                                                   \
+            return -1;                                                                            \
+        p->field = q;                                                                             \
+    } while (0)
+    GROW(x);
+    GROW(z);
+    GROW(u);
+    GROW(w);
+    GROW(rho);
+    GROW(p);
+    GROW(m);
+    GROW(prev);
+    GROW(next);
+#undef GROW
+    p->cap = cap;
+    return 0;
+}
+
+int gen_emit(struct gen *g, double x, double z, float u, float w)
+{
+    struct gen_particles *p = &g->p;
+    if (p->n == p->cap && grow(p))
+        return 0;
+    size_t i = p->n++;
+    p->x[i] = x;
+    p->z[i] = z;
+    p->u[i] = u;
+    p->w[i] = w;
+    p->rho[i] = 0;
+    p->p[i] = 0;
+    p->m[i] = 0;
+    p->prev[i] = 0;
+    p->next[i] = 0;
+    return (int)p->n;
+}
+
+void gen_free(struct gen *g)
+{
+    struct gen_particles *p = &g->p;
+    free(p->x);
+    free(p->z);
+    free(p->u);
+    free(p->w);
+    free(p->rho);
+    free(p->p);
+    free(p->m);
+    free(p->prev);
+    free(p->next);
+    io_obstacle_free(&g->obstacle_file);
+    io_gate_free(&g->gate_file);
+    memset(g, 0, sizeof *g);
+}
