@@ -10,22 +10,36 @@
 struct rd {
     struct ld_reader r;
     struct sph_case *c;
-    FILE *log;
+    FILE *notes, *warnings;
     struct sph_err *err;
     int line; /* line of the record read last */
 };
 
+static void vsay(FILE *fp, struct rd *x, int line, const char *kind, const char *fmt, va_list ap)
+{
+    if (!fp)
+        return;
+    fprintf(fp, "%s:%d: %s: ", x->r.name, line, kind);
+    vfprintf(fp, fmt, ap);
+    fputc('\n', fp);
+}
+
 static void note(struct rd *x, int line, const char *fmt, ...) SPH_PRINTF(3, 4);
 static void note(struct rd *x, int line, const char *fmt, ...)
 {
-    if (!x->log)
-        return;
-    fprintf(x->log, "%s:%d: ", x->r.name, line);
     va_list ap;
     va_start(ap, fmt);
-    vfprintf(x->log, fmt, ap);
+    vsay(x->notes, x, line, "note", fmt, ap);
     va_end(ap);
-    fputc('\n', x->log);
+}
+
+static void warn(struct rd *x, int line, const char *fmt, ...) SPH_PRINTF(3, 4);
+static void warn(struct rd *x, int line, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsay(x->warnings, x, line, "warning", fmt, ap);
+    va_end(ap);
 }
 
 static void begin(struct rd *x) { ld_begin(&x->r); }
@@ -34,7 +48,7 @@ static enum sph_status end(struct rd *x)
 {
     x->line = x->r.read_line ? x->r.read_line : x->r.item_line;
     if (x->r.kept)
-        note(x, x->line, "warning: %d value(s) not given (null or '/'): they keep their "
+        warn(x, x->line, "%d value(s) not given (null or '/'): they keep their "
                          "previous value",
              x->r.kept);
     ld_end(&x->r);
@@ -318,7 +332,7 @@ static enum sph_status read_fill(struct rd *x, struct case_fill *f)
     TRY(finite(x, "fill XMin", f->xmin));
     TRY(finite(x, "fill XMax", f->xmax));
     if (f->xmin > f->xmax)
-        note(x, x->line, "warning: fill XMin %.9g is beyond XMax %.9g: the region adds no "
+        warn(x, x->line, "fill XMin %.9g is beyond XMax %.9g: the region adds no "
                          "particles",
              f->xmin, f->xmax);
     const struct sph_case *c = x->c;
@@ -331,7 +345,7 @@ static enum sph_status read_fill(struct rd *x, struct case_fill *f)
     TRY(finite(x, "fill ZMin", f->zmin));
     TRY(finite(x, "fill ZMax", f->zmax));
     if (f->zmin > f->zmax)
-        note(x, x->line, "warning: fill ZMin %.9g is above ZMax %.9g (rows start at the "
+        warn(x, x->line, "fill ZMin %.9g is above ZMax %.9g (rows start at the "
                          "floor whatever ZMin says, up to ZMax)",
              f->zmin, f->zmax);
     if (c->geometry == GEOM_BOX && (f->zmax < 0 || f->zmin > c->lz))
@@ -555,12 +569,12 @@ static enum sph_status read_options(struct rd *x)
     TRY(rd_int(x, "kernel (i_kernel)", &c->kernel));
     c->line.kernel = x->line;
     if (c->kernel != 1 && c->kernel != 2 && c->kernel != 3 && c->kernel != 5)
-        note(x, x->line, "warning: kernel %d is not 1, 2, 3 or 5: no solver kernel matches it",
+        warn(x, x->line, "kernel %d is not 1, 2, 3 or 5: no solver kernel matches it",
              c->kernel);
     TRY(rd_int(x, "time stepping (i_algorithm)", &c->integrator));
     c->line.integrator = x->line;
     if (c->integrator < 1 || c->integrator > 4)
-        note(x, x->line, "warning: time stepping %d is not 1-4: the legacy makefile treats it "
+        warn(x, x->line, "time stepping %d is not 1-4: the legacy makefile treats it "
                          "as Beeman",
              c->integrator);
     if (c->integrator == 2) {
@@ -572,7 +586,7 @@ static enum sph_status read_options(struct rd *x)
     TRY(rd_int(x, "density filter (i_densityFilter)", &c->density_filter));
     c->line.filter = x->line;
     if (c->density_filter < 0 || c->density_filter > 2)
-        note(x, x->line, "warning: density filter %d is not 0, 1 or 2: no filter will be used",
+        warn(x, x->line, "density filter %d is not 0, 1 or 2: no filter will be used",
              c->density_filter);
     if (c->density_filter > 0) {
         TRY(rd_int(x, "filter period (ndt_FilterPerform)", &c->filter_period));
@@ -583,13 +597,13 @@ static enum sph_status read_options(struct rd *x)
     TRY(rd_int(x, "kernel correction (i_kernelcorrection)", &c->kernel_correction));
     c->line.kernel_correction = x->line;
     if (c->kernel_correction < 0 || c->kernel_correction > 2)
-        note(x, x->line, "warning: kernel correction %d is not 0, 1 or 2: no solver variant "
+        warn(x, x->line, "kernel correction %d is not 0, 1 or 2: no solver variant "
                          "matches it",
              c->kernel_correction);
     TRY(rd_int(x, "viscosity (i_viscos)", &c->viscosity));
     c->line.viscosity = x->line;
     if (c->viscosity < 1 || c->viscosity > 3)
-        note(x, x->line, "warning: viscosity %d is not 1, 2 or 3: the legacy makefile selects "
+        warn(x, x->line, "viscosity %d is not 1, 2 or 3: the legacy makefile selects "
                          "laminar + SPS",
              c->viscosity);
     TRY(rd_f32(x, "viscosity value", &c->viscosity_value));
@@ -609,7 +623,7 @@ static enum sph_status read_options(struct rd *x)
         TRY(positive(x, "speed-of-sound coefficient", c->sound_coef));
     } else {
         TRY(rd_f32(x, "initial thermal energy (TE0)", &c->thermal_energy));
-        note(x, x->line, "warning: with the ideal-gas equation of state the legacy generator "
+        warn(x, x->line, "with the ideal-gas equation of state the legacy generator "
                          "leaves B = 0, so the fluid gets infinite density (IPART holds "
                          "Infinity and NaN); the file is written as the legacy wrote it");
     }
@@ -642,7 +656,7 @@ static enum sph_status read_options(struct rd *x)
         TRY(rd_int(x, "fluid lattice", &c->lattice));
         c->line.lattice = x->line;
         if (c->lattice != 1 && c->lattice != 2)
-            note(x, x->line, "warning: lattice %d is neither 1 (SC) nor 2 (BCC): the legacy "
+            warn(x, x->line, "lattice %d is neither 1 (SC) nor 2 (BCC): the legacy "
                              "places SC points with half the mass",
                  c->lattice);
     }
@@ -685,7 +699,7 @@ static enum sph_status read_times(struct rd *x)
                            "0: a Riemann solver cannot be combined with artificial viscosity",
                            c->riemann);
         if (c->density_filter > 0)
-            note(x, x->line, "note: a Riemann solver is used, so the density filter is "
+            note(x, x->line, "a Riemann solver is used, so the density filter is "
                              "switched off");
         begin(x);
         TRY(ld_int(&x->r, "TVD switch (iTVD)", &c->tvd, x->err));
@@ -693,7 +707,7 @@ static enum sph_status read_times(struct rd *x)
         end(x);
     }
     TRY(rd_int(x, "compiler", &c->compiler));
-    note(x, x->line, "note: the compiler choice (%d) is ignored: sphsolve is built with "
+    note(x, x->line, "the compiler choice (%d) is ignored: sphsolve is built with "
                      "CMake (sph_options.h replaces SPHYSICS.mak)",
          c->compiler);
     TRY(rd_int(x, "position precision", &c->precision));
@@ -704,7 +718,8 @@ static enum sph_status read_times(struct rd *x)
 }
 
 enum sph_status case_read_legacy(const char *text, size_t len, const char *name,
-                                 struct sph_case *c, FILE *log, struct sph_err *err)
+                                 struct sph_case *c, FILE *notes, FILE *warnings,
+                                 struct sph_err *err)
 {
     struct rd x;
     memset(&x, 0, sizeof x);
@@ -712,7 +727,8 @@ enum sph_status case_read_legacy(const char *text, size_t len, const char *name,
     snprintf(c->source, sizeof c->source, "%s", name);
     ld_init(&x.r, c->source, text, len);
     x.c = c;
-    x.log = log;
+    x.notes = notes;
+    x.warnings = warnings;
     x.err = err;
     TRY(read_options(&x));
     if (c->geometry == GEOM_BOX)
@@ -721,6 +737,6 @@ enum sph_status case_read_legacy(const char *text, size_t len, const char *name,
         TRY(read_beach(&x));
     TRY(read_times(&x));
     if (!ld_at_eof(&x.r))
-        note(&x, x.r.line, "note: lines after the precision record are ignored");
+        note(&x, x.r.line, "lines after the precision record are ignored");
     return SPH_OK;
 }

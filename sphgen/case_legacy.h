@@ -12,9 +12,11 @@
 #include "case.h"
 #include "sph_error.h"
 
-/* Parses text (name is used in messages) into c. Warnings and notes are
- * written to `log` (may be NULL), one per line, prefixed "name:line: ". */
+/* Parses text (name is used in messages) into c. Notes (informational) and
+ * warnings (values kept for compatibility that deserve a look) go to the
+ * two streams, either may be NULL, one per line: "name:line: note: ...". */
 enum sph_status case_read_legacy(const char *text, size_t len, const char *name,
-                                 struct sph_case *c, FILE *log, struct sph_err *err);
+                                 struct sph_case *c, FILE *notes, FILE *warnings,
+                                 struct sph_err *err);
 
 #endif

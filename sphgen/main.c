@@ -78,7 +78,7 @@ int main(int argc, char **argv)
     }
 
     struct sph_case c;
-    st = case_read_legacy(text, len, name, &c, stderr, &err);
+    st = case_read_legacy(text, len, name, &c, quiet ? NULL : dump ? stderr : stdout, stderr, &err);
     free(text);
     if (st) {
         fprintf(stderr, "sphgen: %s\n", err.msg);

@@ -1,1 +1,126 @@
+# Test suite. Labels: unit, format, gen, errors, agreement.
+# Tests that need the legacy reference (../shared/legacy, or $SPH_LEGACY_DIR)
+# report themselves skipped, with the reason, when it is absent.
 
+if(DEFINED ENV{SPH_LEGACY_DIR})
+  set(SPH_LEGACY_DIR "$ENV{SPH_LEGACY_DIR}")
+else()
+  set(SPH_LEGACY_DIR "${PROJECT_SOURCE_DIR}/../shared/legacy")
+endif()
+get_filename_component(SPH_LEGACY_DIR "${SPH_LEGACY_DIR}" ABSOLUTE)
+if(EXISTS "${SPH_LEGACY_DIR}/README.md")
+  set(SPH_HAVE_LEGACY TRUE)
+  message(STATUS "Legacy reference data: ${SPH_LEGACY_DIR}")
+else()
+  set(SPH_HAVE_LEGACY FALSE)
+  message(STATUS "Legacy reference data not found at ${SPH_LEGACY_DIR}: those tests will skip")
+endif()
+
+set(SPH_CASES "${PROJECT_SOURCE_DIR}/cases")
+set(SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+
+function(sph_test name)
+  cmake_parse_arguments(T "" "LABEL" "COMMAND" ${ARGN})
+  add_test(NAME ${name} COMMAND ${T_COMMAND})
+  set(env "")
+  if(SPH_HAVE_LEGACY)
+    set(env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${env}")
+endfunction()
+
+function(sph_test_program name)
+  cmake_parse_arguments(T "" "LABEL" "LIBS;ARGS" ${ARGN})
+  add_executable(${name} ${name}.c)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} m)
+  sph_test(${name} LABEL ${T_LABEL} COMMAND ${name} ${T_ARGS})
+endfunction()
+
+# ---- unit and format tests
+sph_test_program(test_ftn_number LABEL unit LIBS sphformats)
+sph_test_program(test_ld_reader LABEL unit LIBS sphformats)
+sph_test_program(test_formats_roundtrip LABEL format LIBS sphformats)
+sph_test_program(test_formats_legacy LABEL format LIBS sphformats)
+
+# ---- the case model and the options header
+sph_test_program(test_case_parse LABEL gen LIBS sphgenlib ARGS ${SPH_CASES})
+sph_test_program(test_options_header LABEL gen LIBS sphgenlib ARGS ${SPH_CASES})
+sph_test(header_compiles LABEL gen
+         COMMAND bash ${SCRIPTS}/header_compile.sh $<TARGET_FILE:sphgen> ${CMAKE_C_COMPILER}
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_CASES}/Case2/Case2.txt)
+
+# ---- generator output against the legacy generator, byte for byte
+foreach(n 1 2)
+  # the legacy demo input and our own rewording of it give the same files
+  sph_test(gen_legacy_Case${n} LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen>
+                   ${SPH_LEGACY_DIR}/cases/Case${n}/Case${n}.txt ${SPH_LEGACY_DIR}/gen/Case${n})
+  sph_test(gen_ours_Case${n} LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen>
+                   ${SPH_CASES}/Case${n}/Case${n}.txt ${SPH_LEGACY_DIR}/gen/Case${n})
+endforeach()
+
+# synthetic cases: byte-identical where the legacy generator accepted the
+# input, refused (exit 2, the line named, no files) where it stopped.
+# The lines below are where the legacy gave up.
+set(refuse_line_t10d_per_bad 19)
+set(refuse_line_t11d_eos4 9)
+set(refuse_line_t17a_geom4 14)
+set(refuse_line_t17b_initial4 25)
+set(refuse_line_t17c_prec3 38)
+set(refuse_line_t17f_verlet_dbc 14)
+set(refuse_line_t21f_int_as_real 2)
+set(refuse_line_t21h_glued 2)
+set(refuse_line_t21j_eof 21)
+set(refuse_line_t21n_short_then_text 27)
+if(SPH_HAVE_LEGACY)
+  file(GLOB synthetic RELATIVE "${SPH_LEGACY_DIR}/gen-synthetic" "${SPH_LEGACY_DIR}/gen-synthetic/*")
+  list(SORT synthetic)
+  foreach(t ${synthetic})
+    set(dir "${SPH_LEGACY_DIR}/gen-synthetic/${t}")
+    if(NOT EXISTS "${dir}/input.txt")
+      continue()
+    endif()
+    file(READ "${dir}/legacy_stdout.txt" out)
+    string(FIND "${out}" "Generated np =" done)
+    if(EXISTS "${dir}/expected/INDAT" AND NOT done EQUAL -1)
+      sph_test(gen_synthetic_${t} LABEL gen
+               COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen> ${dir}/input.txt
+                       ${dir}/expected)
+    else()
+      if(NOT DEFINED refuse_line_${t})
+        message(FATAL_ERROR "gen-synthetic/${t}: the legacy refused it; add its line to tests/CMakeLists.txt")
+      endif()
+      sph_test(gen_refuse_${t} LABEL errors
+               COMMAND bash ${SCRIPTS}/gen_refuse.sh $<TARGET_FILE:sphgen> ${dir}/input.txt
+                       ${refuse_line_${t}})
+    endif()
+  endforeach()
+else()
+  sph_test(gen_synthetic LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen> none
+                   ${SPH_LEGACY_DIR}/gen-synthetic)
+endif()
+
+# ---- bad input: exit 2, file:line: field: expected ..., got '...', no files
+foreach(e word_for_number word_for_int real_for_int option_range_bc option_range_eos
+          option_range_restart option_range_periodic missing_line truncated_value empty_file
+          zero_spacing negative_spacing fill_outside_box fill_below_box box_too_small
+          negative_box nan_value riemann_artificial unsupported_external unsupported_wavemaker
+          unsupported_body)
+  sph_test(gen_error_${e} LABEL errors
+           COMMAND bash ${SCRIPTS}/gen_errors.sh $<TARGET_FILE:sphgen> ${SPH_CASES}/Case1/Case1.txt ${e})
+endforeach()
+# demo cases whose geometry or objects are not generated yet
+foreach(c "Case3;15;beach geometry" "Case4;15;beach geometry" "Case6;14;beach geometry"
+          "Case7;14;beach geometry" "Case8;33;a floating body")
+  list(GET c 0 name)
+  list(GET c 1 line)
+  list(GET c 2 what)
+  sph_test(gen_unsupported_${name} LABEL errors
+           COMMAND bash ${SCRIPTS}/gen_refuse.sh $<TARGET_FILE:sphgen>
+                   ${SPH_CASES}/${name}/${name}.txt ${line} "${what} is not supported yet")
+endforeach()
+sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
+         ${SPH_CASES}/Case1/Case1.txt)
