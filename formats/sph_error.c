@@ -25,6 +25,16 @@ void sph_err_prefix(struct sph_err *err, const char *fmt, ...)
     va_start(ap, fmt);
     int n = vsnprintf(err->msg, sizeof err->msg, fmt, ap);
     va_end(ap);
-    if (n >= 0 && (size_t)n < sizeof err->msg)
-        snprintf(err->msg + n, sizeof err->msg - (size_t)n, ": %s", old);
+    if (n < 0 || (size_t)n + 2 >= sizeof err->msg)
+        return;
+    /* append ": old", cut to fit */
+    size_t at = (size_t)n, room = sizeof err->msg - at - 1;
+    const char *sep = ": ";
+    for (size_t i = 0; sep[i] && room; i++, room--)
+        err->msg[at++] = sep[i];
+    size_t len = strlen(old);
+    if (len > room)
+        len = room;
+    memcpy(err->msg + at, old, len);
+    err->msg[at + len] = '\0';
 }

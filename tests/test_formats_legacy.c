@@ -204,7 +204,7 @@ int main(void)
             } else if (st) {
                 fprintf(stderr, "read failed: %s\n", err.msg);
                 check_failures++;
-            } else if (!hand_edited(path) && (out.len != len || memcmp(out.data, text, len) != 0)) {
+            } else if (!hand_edited(path) && (out.len != len || (len && memcmp(out.data, text, len) != 0))) {
                 size_t k = 0;
                 int line = 1;
                 while (k < len && k < out.len && out.data[k] == text[k])
