@@ -1,6 +1,10 @@
 #include "fields.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 #include "ftn_number.h"
+#include "sph_array.h"
 
 static void *at(const struct io_field *f, const void *record)
 {
@@ -75,4 +79,49 @@ enum sph_status io_get_lines(struct ld_reader *r, const struct io_field *fields,
         ld_end(r);
     }
     return SPH_OK;
+}
+
+void io_put_row(struct strbuf *sb, const struct io_field *fields, size_t n, const void *record)
+{
+    for (size_t i = 0; i < n; i++)
+        io_put_value(sb, &fields[i], record);
+    sb_putc(sb, '\n');
+}
+
+enum sph_status io_get_rows(struct ld_reader *r, const struct io_field *fields, size_t n,
+                            size_t row_size, void **rows, size_t *nrows, struct sph_err *err)
+{
+    char *v = NULL;
+    size_t cap = 0;
+    *nrows = 0;
+    while (!ld_at_eof(r)) {
+        void *row = sph_array_push(&v, nrows, &cap, row_size);
+        if (!row) {
+            free(v);
+            *nrows = 0;
+            return sph_fail(err, SPH_EFAIL, "%s: out of memory", r->name);
+        }
+        ld_begin(r);
+        for (size_t i = 0; i < n; i++) {
+            enum sph_status st = io_get_value(r, &fields[i], row, err);
+            if (st) {
+                free(v);
+                *nrows = 0;
+                return st;
+            }
+        }
+        ld_end(r);
+    }
+    *rows = v;
+    return SPH_OK;
+}
+
+enum sph_status io_read_line_file(const char *text, size_t len, const char *name,
+                                  const struct io_field *fields, size_t n, void *record,
+                                  size_t record_size, struct sph_err *err)
+{
+    struct ld_reader r;
+    memset(record, 0, record_size);
+    ld_init(&r, name, text, len);
+    return io_get_lines(&r, fields, n, record, err);
 }

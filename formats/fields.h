@@ -37,6 +37,18 @@ enum sph_status io_get_value(struct ld_reader *r, const struct io_field *f, void
 /* Reads each field from its own record (line), like Fortran `read(u,*) v`. */
 enum sph_status io_get_lines(struct ld_reader *r, const struct io_field *fields, size_t n,
                              void *record, struct sph_err *err);
+/* A whole file of one value per line (INDAT, matlabin): record is zeroed
+ * first; `name` is used in messages. */
+enum sph_status io_read_line_file(const char *text, size_t len, const char *name,
+                                  const struct io_field *fields, size_t n, void *record,
+                                  size_t record_size, struct sph_err *err);
+/* Reads records of n fields each (one record per line, as written by
+ * io_put_row) until the end of the text; *rows is malloc'ed, row_size
+ * bytes per row. */
+enum sph_status io_get_rows(struct ld_reader *r, const struct io_field *fields, size_t n,
+                            size_t row_size, void **rows, size_t *nrows, struct sph_err *err);
+/* Writes the n fields of one record on one line. */
+void io_put_row(struct strbuf *sb, const struct io_field *fields, size_t n, const void *record);
 /* Value as double (for printing and comparisons). */
 double io_value(const struct io_field *f, const void *record);
 

@@ -95,6 +95,24 @@ void ftn_lr4(struct strbuf *sb, float v) { list_real(sb, (double)v, 9, 12, 4, 2)
 
 void ftn_lr8(struct strbuf *sb, double v) { list_real(sb, v, 17, 20, 5, 3); }
 
+void ftn_li_line(struct strbuf *sb, long v)
+{
+    ftn_li(sb, v);
+    sb_putc(sb, '\n');
+}
+
+void ftn_lr4_line(struct strbuf *sb, float v)
+{
+    ftn_lr4(sb, v);
+    sb_putc(sb, '\n');
+}
+
+void ftn_lr8_line(struct strbuf *sb, double v)
+{
+    ftn_lr8(sb, v);
+    sb_putc(sb, '\n');
+}
+
 void ftn_lc(struct strbuf *sb, const char *s, int len)
 {
     sb_putc(sb, ' ');

@@ -25,6 +25,11 @@ void ftn_lr8(struct strbuf *sb, double v); /* REAL(8): 26 characters */
 /* CHARACTER(len): a blank, then s padded with blanks (or cut) to len */
 void ftn_lc(struct strbuf *sb, const char *s, int len);
 
+/* one list-directed item on a line of its own */
+void ftn_li_line(struct strbuf *sb, long v);
+void ftn_lr4_line(struct strbuf *sb, float v);
+void ftn_lr8_line(struct strbuf *sb, double v);
+
 /* edit descriptors */
 void ftn_e(struct strbuf *sb, double v, int w, int d);  /* Ew.d */
 void ftn_es(struct strbuf *sb, double v, int w, int d); /* ESw.d */

@@ -3,39 +3,28 @@
 
 #include "ftn_number.h"
 #include "io_objects.h"
+#include "sph_array.h"
 
 void io_bodies_write(struct strbuf *sb, const struct sph_bodies_file *b)
 {
-    ftn_li(sb, b->flag);
-    sb_putc(sb, '\n');
-    ftn_li(sb, b->nbfm);
-    sb_putc(sb, '\n');
+    ftn_li_line(sb, b->flag);
+    ftn_li_line(sb, b->nbfm);
     for (size_t i = 0; i < b->n; i++) {
         const struct sph_body_block *k = &b->bodies[i];
-        ftn_li(sb, k->number);
-        sb_putc(sb, '\n');
-        ftn_lr4(sb, k->mass);
-        sb_putc(sb, '\n');
-        ftn_lr4(sb, k->inertia);
-        sb_putc(sb, '\n');
+        ftn_li_line(sb, k->number);
+        ftn_lr4_line(sb, k->mass);
+        ftn_lr4_line(sb, k->inertia);
         ftn_lr4(sb, k->xdim);
-        ftn_lr4(sb, k->zdim);
-        sb_putc(sb, '\n');
-        ftn_lr4(sb, k->density);
-        sb_putc(sb, '\n');
-        ftn_lr4(sb, k->specific_weight);
-        sb_putc(sb, '\n');
-        ftn_lr4(sb, k->friction);
-        sb_putc(sb, '\n');
+        ftn_lr4_line(sb, k->zdim);
+        ftn_lr4_line(sb, k->density);
+        ftn_lr4_line(sb, k->specific_weight);
+        ftn_lr4_line(sb, k->friction);
         ftn_lr4(sb, k->xc);
-        ftn_lr4(sb, k->zc);
-        sb_putc(sb, '\n');
+        ftn_lr4_line(sb, k->zc);
         ftn_lr4(sb, k->u);
         ftn_lr4(sb, k->w);
-        ftn_lr4(sb, k->omega);
-        sb_putc(sb, '\n');
-        ftn_li(sb, k->last);
-        sb_putc(sb, '\n');
+        ftn_lr4_line(sb, k->omega);
+        ftn_li_line(sb, k->last);
     }
 }
 
@@ -45,57 +34,50 @@ void io_bodies_free(struct sph_bodies_file *b)
     memset(b, 0, sizeof *b);
 }
 
+/* one record of two or three reals */
+static enum sph_status reals(struct ld_reader *r, const char *f1, float *v1, const char *f2,
+                             float *v2, const char *f3, float *v3, struct sph_err *err)
+{
+    enum sph_status st;
+    ld_begin(r);
+    if ((st = ld_f32(r, f1, v1, err)) || (st = ld_f32(r, f2, v2, err)) ||
+        (f3 && (st = ld_f32(r, f3, v3, err))))
+        return st;
+    ld_end(r);
+    return SPH_OK;
+}
+
 enum sph_status io_bodies_read(const char *text, size_t len, const char *name,
                                struct sph_bodies_file *b, struct sph_err *err)
 {
     struct ld_reader r;
     enum sph_status st;
+    size_t cap = 0;
     memset(b, 0, sizeof *b);
     ld_init(&r, name, text, len);
     if ((st = ld_line_int(&r, "floating-body flag", &b->flag, err)) ||
         (st = ld_line_int(&r, "nbfm", &b->nbfm, err)))
         return st;
-    size_t cap = 0;
     while (!ld_at_eof(&r)) {
-        if (b->n == cap) {
-            cap = cap ? 2 * cap : 4;
-            struct sph_body_block *p = realloc(b->bodies, cap * sizeof *p);
-            if (!p) {
-                io_bodies_free(b);
-                return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
-            }
-            b->bodies = p;
+        struct sph_body_block *k = SPH_PUSH(b->bodies, b->n, cap);
+        if (!k) {
+            st = sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+            break;
         }
-        struct sph_body_block *k = &b->bodies[b->n];
-        memset(k, 0, sizeof *k);
         if ((st = ld_line_int(&r, "num_FB", &k->number, err)) ||
             (st = ld_line_f32(&r, "bigMass", &k->mass, err)) ||
-            (st = ld_line_f32(&r, "bigInertiaYY", &k->inertia, err)))
-            goto fail;
-        ld_begin(&r);
-        if ((st = ld_f32(&r, "XcylinderDimension", &k->xdim, err)) ||
-            (st = ld_f32(&r, "ZcylinderDimension", &k->zdim, err)))
-            goto fail;
-        ld_end(&r);
-        if ((st = ld_line_f32(&r, "cylinderDensity", &k->density, err)) ||
+            (st = ld_line_f32(&r, "bigInertiaYY", &k->inertia, err)) ||
+            (st = reals(&r, "XcylinderDimension", &k->xdim, "ZcylinderDimension", &k->zdim, NULL,
+                        NULL, err)) ||
+            (st = ld_line_f32(&r, "cylinderDensity", &k->density, err)) ||
             (st = ld_line_f32(&r, "FB_SpecificWeight", &k->specific_weight, err)) ||
-            (st = ld_line_f32(&r, "friction_coeff", &k->friction, err)))
-            goto fail;
-        ld_begin(&r);
-        if ((st = ld_f32(&r, "Box_XC", &k->xc, err)) || (st = ld_f32(&r, "Box_ZC", &k->zc, err)))
-            goto fail;
-        ld_end(&r);
-        ld_begin(&r);
-        if ((st = ld_f32(&r, "bigU", &k->u, err)) || (st = ld_f32(&r, "bigW", &k->w, err)) ||
-            (st = ld_f32(&r, "bigOmega", &k->omega, err)))
-            goto fail;
-        ld_end(&r);
-        if ((st = ld_line_int(&r, "nb_FB", &k->last, err)))
-            goto fail;
-        b->n++;
+            (st = ld_line_f32(&r, "friction_coeff", &k->friction, err)) ||
+            (st = reals(&r, "Box_XC", &k->xc, "Box_ZC", &k->zc, NULL, NULL, err)) ||
+            (st = reals(&r, "bigU", &k->u, "bigW", &k->w, "bigOmega", &k->omega, err)) ||
+            (st = ld_line_int(&r, "nb_FB", &k->last, err)))
+            break;
     }
-    return SPH_OK;
-fail:
-    io_bodies_free(b);
+    if (st)
+        io_bodies_free(b);
     return st;
 }

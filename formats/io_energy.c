@@ -1,8 +1,5 @@
 #include "io_energy.h"
 
-#include <stdlib.h>
-#include <string.h>
-
 #define F(key, desc, unit, member)                                                                \
     { key, desc, unit, IO_F32, IO_E16_8, offsetof(struct sph_energy_row, member) }
 
@@ -18,9 +15,7 @@ const struct io_field io_energy_fields[IO_ENERGY_NFIELDS] = {
 
 void io_energy_row(struct strbuf *sb, const struct sph_energy_row *row)
 {
-    for (int i = 0; i < IO_ENERGY_NFIELDS; i++)
-        io_put_value(sb, &io_energy_fields[i], row);
-    sb_putc(sb, '\n');
+    io_put_row(sb, io_energy_fields, IO_ENERGY_NFIELDS, row);
 }
 
 enum sph_status io_energy_read(const char *text, size_t len, const char *name,
@@ -28,34 +23,9 @@ enum sph_status io_energy_read(const char *text, size_t len, const char *name,
 {
     struct ld_reader r;
     ld_init(&r, name, text, len);
-    *rows = NULL;
-    *n = 0;
-    size_t cap = 0;
-    while (!ld_at_eof(&r)) {
-        if (*n == cap) {
-            cap = cap ? 2 * cap : 64;
-            struct sph_energy_row *p = realloc(*rows, cap * sizeof **rows);
-            if (!p) {
-                free(*rows);
-                *rows = NULL;
-                return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
-            }
-            *rows = p;
-        }
-        struct sph_energy_row *row = &(*rows)[*n];
-        memset(row, 0, sizeof *row);
-        ld_begin(&r);
-        for (int i = 0; i < IO_ENERGY_NFIELDS; i++) {
-            enum sph_status st = io_get_value(&r, &io_energy_fields[i], row, err);
-            if (st) {
-                free(*rows);
-                *rows = NULL;
-                *n = 0;
-                return st;
-            }
-        }
-        ld_end(&r);
-        (*n)++;
-    }
-    return SPH_OK;
+    void *v = NULL;
+    enum sph_status st =
+        io_get_rows(&r, io_energy_fields, IO_ENERGY_NFIELDS, sizeof **rows, &v, n, err);
+    *rows = v;
+    return st;
 }

@@ -1,7 +1,5 @@
 #include "io_indat.h"
 
-#include <string.h>
-
 #define F(key, desc, unit, type, fmt, member)                                                     \
     { key, desc, unit, type, fmt, offsetof(struct sph_indat, member) }
 
@@ -63,8 +61,5 @@ void io_indat_write(struct strbuf *sb, const struct sph_indat *d)
 enum sph_status io_indat_read(const char *text, size_t len, const char *name,
                               struct sph_indat *d, struct sph_err *err)
 {
-    struct ld_reader r;
-    memset(d, 0, sizeof *d);
-    ld_init(&r, name, text, len);
-    return io_get_lines(&r, io_indat_fields, IO_INDAT_NFIELDS, d, err);
+    return io_read_line_file(text, len, name, io_indat_fields, IO_INDAT_NFIELDS, d, sizeof *d, err);
 }

@@ -1,7 +1,5 @@
 #include "io_matlabin.h"
 
-#include <string.h>
-
 #define F(key, desc, unit, type, fmt, member)                                                     \
     { key, desc, unit, type, fmt, offsetof(struct sph_matlabin, member) }
 
@@ -21,10 +19,7 @@ void io_matlabin_write(struct strbuf *sb, const struct sph_matlabin *m)
 }
 
 enum sph_status io_matlabin_read(const char *text, size_t len, const char *name,
-                                 struct sph_matlabin *m, struct sph_err *err)
+                              struct sph_matlabin *m, struct sph_err *err)
 {
-    struct ld_reader r;
-    memset(m, 0, sizeof *m);
-    ld_init(&r, name, text, len);
-    return io_get_lines(&r, io_matlabin_fields, IO_MATLABIN_NFIELDS, m, err);
+    return io_read_line_file(text, len, name, io_matlabin_fields, IO_MATLABIN_NFIELDS, m, sizeof *m, err);
 }

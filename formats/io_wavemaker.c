@@ -4,40 +4,28 @@
 #include "ftn_number.h"
 #include "io_objects.h"
 
-static void line_i(struct strbuf *sb, int v)
-{
-    ftn_li(sb, v);
-    sb_putc(sb, '\n');
-}
-
-static void line_r(struct strbuf *sb, float v)
-{
-    ftn_lr4(sb, v);
-    sb_putc(sb, '\n');
-}
-
 void io_wavemaker_write(struct strbuf *sb, const struct sph_wavemaker_file *w)
 {
-    line_i(sb, w->flag);
+    ftn_li_line(sb, w->flag);
     if (!w->present)
         return;
-    line_i(sb, w->type);
-    line_i(sb, w->first);
-    line_i(sb, w->last);
-    line_r(sb, w->x_centre);
-    line_r(sb, w->x_start);
-    line_r(sb, w->swl);
-    line_r(sb, w->flap_length);
-    line_r(sb, w->stroke);
-    line_r(sb, w->t_start);
+    ftn_li_line(sb, w->type);
+    ftn_li_line(sb, w->first);
+    ftn_li_line(sb, w->last);
+    ftn_lr4_line(sb, w->x_centre);
+    ftn_lr4_line(sb, w->x_start);
+    ftn_lr4_line(sb, w->swl);
+    ftn_lr4_line(sb, w->flap_length);
+    ftn_lr4_line(sb, w->stroke);
+    ftn_lr4_line(sb, w->t_start);
     ftn_lc(sb, w->file_name, 40);
     sb_putc(sb, '\n');
-    line_i(sb, w->nfreq);
+    ftn_li_line(sb, w->nfreq);
     for (int i = 0; i < w->nfreq; i++) {
-        line_r(sb, w->freq[i].amplitude);
-        line_r(sb, w->freq[i].period);
-        line_r(sb, w->freq[i].phase);
-        line_r(sb, w->freq[i].t_initial);
+        ftn_lr4_line(sb, w->freq[i].amplitude);
+        ftn_lr4_line(sb, w->freq[i].period);
+        ftn_lr4_line(sb, w->freq[i].phase);
+        ftn_lr4_line(sb, w->freq[i].t_initial);
     }
 }
 

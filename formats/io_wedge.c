@@ -5,12 +5,9 @@
 
 void io_wedge_write(struct strbuf *sb, const struct sph_wedge_file *w)
 {
-    ftn_li(sb, w->flag);
-    sb_putc(sb, '\n');
-    if (w->flag == 1) {
-        ftn_lr4(sb, w->bed_slope);
-        sb_putc(sb, '\n');
-    }
+    ftn_li_line(sb, w->flag);
+    if (w->flag == 1)
+        ftn_lr4_line(sb, w->bed_slope);
 }
 
 enum sph_status io_wedge_read(const char *text, size_t len, const char *name,

@@ -140,7 +140,7 @@ static enum item next_item(struct ld_reader *r, const char **tok, size_t *n, int
     return ITEM_VALUE;
 }
 
-static enum sph_status bad(struct ld_reader *r, const char *field, const char *what,
+static enum sph_status report(struct ld_reader *r, const char *field, const char *what,
                            enum item it, const char *tok, size_t n, struct sph_err *err)
 {
     if (it == ITEM_EOF)
@@ -153,7 +153,11 @@ static enum sph_status bad(struct ld_reader *r, const char *field, const char *w
                     r->item_line, field, what, (int)n, tok);
 }
 
-enum sph_status ld_int(struct ld_reader *r, const char *field, int *v, struct sph_err *err)
+enum kind { K_INT, K_F32, K_F64 };
+
+/* One numeric variable: a null value keeps it, anything else must parse. */
+static enum sph_status get_number(struct ld_reader *r, const char *field, enum kind k, void *v,
+                                  struct sph_err *err)
 {
     const char *tok = NULL;
     size_t n = 0;
@@ -162,37 +166,29 @@ enum sph_status ld_int(struct ld_reader *r, const char *field, int *v, struct sp
         r->kept++;
         return SPH_OK;
     }
-    if (it == ITEM_EOF || ftn_parse_int(tok, n, v))
-        return bad(r, field, "an integer", it, tok, n, err);
+    int bad = it == ITEM_EOF;
+    if (!bad)
+        bad = k == K_INT ? ftn_parse_int(tok, n, v)
+              : k == K_F32 ? ftn_parse_f32(tok, n, v)
+                           : ftn_parse_f64(tok, n, v);
+    if (bad)
+        return report(r, field, k == K_INT ? "an integer" : "a real number", it, tok, n, err);
     return SPH_OK;
+}
+
+enum sph_status ld_int(struct ld_reader *r, const char *field, int *v, struct sph_err *err)
+{
+    return get_number(r, field, K_INT, v, err);
 }
 
 enum sph_status ld_f32(struct ld_reader *r, const char *field, float *v, struct sph_err *err)
 {
-    const char *tok = NULL;
-    size_t n = 0;
-    enum item it = next_item(r, &tok, &n, 0);
-    if (it == ITEM_NULL) {
-        r->kept++;
-        return SPH_OK;
-    }
-    if (it == ITEM_EOF || ftn_parse_f32(tok, n, v))
-        return bad(r, field, "a real number", it, tok, n, err);
-    return SPH_OK;
+    return get_number(r, field, K_F32, v, err);
 }
 
 enum sph_status ld_f64(struct ld_reader *r, const char *field, double *v, struct sph_err *err)
 {
-    const char *tok = NULL;
-    size_t n = 0;
-    enum item it = next_item(r, &tok, &n, 0);
-    if (it == ITEM_NULL) {
-        r->kept++;
-        return SPH_OK;
-    }
-    if (it == ITEM_EOF || ftn_parse_f64(tok, n, v))
-        return bad(r, field, "a real number", it, tok, n, err);
-    return SPH_OK;
+    return get_number(r, field, K_F64, v, err);
 }
 
 enum sph_status ld_char(struct ld_reader *r, const char *field, char *v, size_t cap,
@@ -206,7 +202,7 @@ enum sph_status ld_char(struct ld_reader *r, const char *field, char *v, size_t 
         return SPH_OK;
     }
     if (it == ITEM_EOF)
-        return bad(r, field, "a file name", it, tok, n, err);
+        return report(r, field, "a file name", it, tok, n, err);
     size_t k = 0;
     if (n >= 1 && (tok[0] == '\'' || tok[0] == '"')) {
         char q = tok[0];
@@ -231,25 +227,19 @@ enum sph_status ld_line_int(struct ld_reader *r, const char *field, int *v, stru
 {
     ld_begin(r);
     enum sph_status st = ld_int(r, field, v, err);
-    if (!st)
-        ld_end(r);
-    return st;
+    return st ? st : (ld_end(r), SPH_OK);
 }
 
 enum sph_status ld_line_f32(struct ld_reader *r, const char *field, float *v, struct sph_err *err)
 {
     ld_begin(r);
     enum sph_status st = ld_f32(r, field, v, err);
-    if (!st)
-        ld_end(r);
-    return st;
+    return st ? st : (ld_end(r), SPH_OK);
 }
 
 enum sph_status ld_line_f64(struct ld_reader *r, const char *field, double *v, struct sph_err *err)
 {
     ld_begin(r);
     enum sph_status st = ld_f64(r, field, v, err);
-    if (!st)
-        ld_end(r);
-    return st;
+    return st ? st : (ld_end(r), SPH_OK);
 }

@@ -11,6 +11,8 @@
 
 #include <stddef.h>
 
+#include "sph_array.h"
+
 enum case_geometry { GEOM_BOX = 1, GEOM_BEACH = 2, GEOM_EXTERNAL = 3 };
 enum case_initial { INIT_SET = 1, INIT_FILL = 2, INIT_DROP = 3 };
 enum case_obstacle_shape { OBST_RECT = 1, OBST_TRAPEZOID = 2 };
@@ -195,8 +197,7 @@ void case_free(struct sph_case *c);
 
 /* Appends a zeroed element to a CASE_ARRAY; returns it, or NULL when out
  * of memory (the array is then unchanged). */
-void *case_array_push(void *v_addr, size_t *n, size_t *cap, size_t elem_size);
-#define CASE_PUSH(arr) case_array_push(&(arr).v, &(arr).n, &(arr).cap, sizeof *(arr).v)
+#define CASE_PUSH(arr) SPH_PUSH((arr).v, (arr).n, (arr).cap)
 
 /* The density filter actually used: a Riemann solver switches it off. */
 int case_effective_filter(const struct sph_case *c);
