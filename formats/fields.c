@@ -69,13 +69,15 @@ enum sph_status io_get_value(struct ld_reader *r, const struct io_field *f, void
 }
 
 enum sph_status io_get_lines(struct ld_reader *r, const struct io_field *fields, size_t n,
-                             void *record, struct sph_err *err)
+                             void *record, int *lines, struct sph_err *err)
 {
     for (size_t i = 0; i < n; i++) {
         ld_begin(r);
         enum sph_status st = io_get_value(r, &fields[i], record, err);
         if (st)
             return st;
+        if (lines)
+            lines[i] = r->read_line ? r->read_line : r->item_line;
         ld_end(r);
     }
     return SPH_OK;
@@ -118,10 +120,10 @@ enum sph_status io_get_rows(struct ld_reader *r, const struct io_field *fields, 
 
 enum sph_status io_read_line_file(const char *text, size_t len, const char *name,
                                   const struct io_field *fields, size_t n, void *record,
-                                  size_t record_size, struct sph_err *err)
+                                  size_t record_size, int *lines, struct sph_err *err)
 {
     struct ld_reader r;
     memset(record, 0, record_size);
     ld_init(&r, name, text, len);
-    return io_get_lines(&r, fields, n, record, err);
+    return io_get_lines(&r, fields, n, record, lines, err);
 }

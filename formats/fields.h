@@ -34,14 +34,15 @@ void io_put_lines(struct strbuf *sb, const struct io_field *fields, size_t n, co
 /* Reads one value into record->f (the caller frames the read). */
 enum sph_status io_get_value(struct ld_reader *r, const struct io_field *f, void *record,
                              struct sph_err *err);
-/* Reads each field from its own record (line), like Fortran `read(u,*) v`. */
+/* Reads each field from its own record (line), like Fortran `read(u,*) v`.
+ * lines (may be NULL) receives the line each field was read from. */
 enum sph_status io_get_lines(struct ld_reader *r, const struct io_field *fields, size_t n,
-                             void *record, struct sph_err *err);
+                             void *record, int *lines, struct sph_err *err);
 /* A whole file of one value per line (INDAT, matlabin): record is zeroed
  * first; `name` is used in messages. */
 enum sph_status io_read_line_file(const char *text, size_t len, const char *name,
                                   const struct io_field *fields, size_t n, void *record,
-                                  size_t record_size, struct sph_err *err);
+                                  size_t record_size, int *lines, struct sph_err *err);
 /* Reads records of n fields each (one record per line, as written by
  * io_put_row) until the end of the text; *rows is malloc'ed, row_size
  * bytes per row. */

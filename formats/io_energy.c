@@ -1,7 +1,7 @@
 #include "io_energy.h"
 
 #define F(key, desc, unit, member)                                                                \
-    { key, desc, unit, IO_F32, IO_E16_8, offsetof(struct sph_energy_row, member) }
+    { key, desc, unit, IO_F64, IO_E16_8, offsetof(struct sph_energy_row, member) }
 
 const struct io_field io_energy_fields[IO_ENERGY_NFIELDS] = {
     F("time", "simulated time", "s", time),

@@ -6,9 +6,9 @@
 #include "fields.h"
 
 struct sph_energy_row {
-    float time;
-    float ek_fluid, ep_fluid, te_fluid;
-    float ek_bound, ep_bound, te_bound;
+    double time;
+    double ek_fluid, ep_fluid, te_fluid;
+    double ek_bound, ep_bound, te_bound;
 };
 
 #define IO_ENERGY_NFIELDS 7

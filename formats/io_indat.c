@@ -61,5 +61,13 @@ void io_indat_write(struct strbuf *sb, const struct sph_indat *d)
 enum sph_status io_indat_read(const char *text, size_t len, const char *name,
                               struct sph_indat *d, struct sph_err *err)
 {
-    return io_read_line_file(text, len, name, io_indat_fields, IO_INDAT_NFIELDS, d, sizeof *d, err);
+    return io_read_line_file(text, len, name, io_indat_fields, IO_INDAT_NFIELDS, d, sizeof *d,
+                             NULL, err);
+}
+
+enum sph_status io_indat_read_lines(const char *text, size_t len, const char *name,
+                                    struct sph_indat *d, int *lines, struct sph_err *err)
+{
+    return io_read_line_file(text, len, name, io_indat_fields, IO_INDAT_NFIELDS, d, sizeof *d,
+                             lines, err);
 }

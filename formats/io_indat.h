@@ -50,5 +50,8 @@ void io_indat_write(struct strbuf *sb, const struct sph_indat *d);
  * ignored, as the legacy solver ignores them. */
 enum sph_status io_indat_read(const char *text, size_t len, const char *name,
                               struct sph_indat *d, struct sph_err *err);
+/* The same, also giving the line of each field (IO_INDAT_NFIELDS ints). */
+enum sph_status io_indat_read_lines(const char *text, size_t len, const char *name,
+                                    struct sph_indat *d, int *lines, struct sph_err *err);
 
 #endif

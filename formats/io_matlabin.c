@@ -21,5 +21,6 @@ void io_matlabin_write(struct strbuf *sb, const struct sph_matlabin *m)
 enum sph_status io_matlabin_read(const char *text, size_t len, const char *name,
                               struct sph_matlabin *m, struct sph_err *err)
 {
-    return io_read_line_file(text, len, name, io_matlabin_fields, IO_MATLABIN_NFIELDS, m, sizeof *m, err);
+    return io_read_line_file(text, len, name, io_matlabin_fields, IO_MATLABIN_NFIELDS, m, sizeof *m, NULL,
+                             err);
 }

@@ -23,8 +23,8 @@ enum sph_status io_restart_read(const char *text, size_t len, const char *name,
     ld_init(&rd, name, text, len);
     ld_begin(&rd);
     enum sph_status st;
-    if ((st = ld_int(&rd, "itime", &r->itime, err)) || (st = ld_f32(&rd, "time", &r->time, err)) ||
-        (st = ld_int(&rd, "ngrab", &r->ngrab, err)) || (st = ld_f32(&rd, "dt", &r->dt, err)))
+    if ((st = ld_int(&rd, "itime", &r->itime, err)) || (st = ld_f64(&rd, "time", &r->time, err)) ||
+        (st = ld_int(&rd, "ngrab", &r->ngrab, err)) || (st = ld_f64(&rd, "dt", &r->dt, err)))
         return st;
     ld_end(&rd);
     return SPH_OK;

@@ -6,9 +6,9 @@
 
 struct sph_restart {
     int itime;
-    float time;
+    double time;
     int ngrab;
-    float dt;
+    double dt;
 };
 
 void io_restart_write(struct strbuf *sb, const struct sph_restart *r);

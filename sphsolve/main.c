@@ -1,53 +1,89 @@
-/* sphsolve: placeholder until the solver lands; it already checks that a
- * case directory holds a readable INDAT and IPART. */
+/* sphsolve: runs a case directory written by sphgen (or by the legacy
+ * SPHYSICSgen_2D) and writes the legacy output files into it. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
-#include "fileio.h"
-#include "io_indat.h"
-#include "io_part.h"
+#include "load.h"
+#include "output.h"
+#include "simulation.h"
 #include "sph_version.h"
+
+static void usage(FILE *fp)
+{
+    fputs("usage: sphsolve [options] [DIR]\n"
+          "\n"
+          "Runs the case in DIR (default: the current directory): reads INDAT, IPART\n"
+          "(or, on a restart, RESTART and PART_nnnn) and the moving-object files, and\n"
+          "writes PART_nnnn, DT, ENERGY, RESTART, EPART (and DETPART_nnnn) there.\n"
+          "\n"
+          "options:\n"
+          "  -q, --quiet    no progress lines\n"
+          "  -h, --help     this text\n"
+          "      --version  version and build\n"
+          "\n"
+          "exit status: 0 success, 1 run failure, 2 bad input or usage\n",
+          fp);
+}
 
 int main(int argc, char **argv)
 {
     const char *dir = ".";
+    int quiet = 0, ndirs = 0;
     for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--version")) {
-            printf("sphsolve (sphysics-c) %s\n", SPH_VERSION_STRING);
+        const char *a = argv[i];
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            usage(stdout);
             return 0;
-        }
-        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
-            printf("usage: sphsolve [DIR]\n");
+        } else if (!strcmp(a, "--version")) {
+            printf("sphsolve (sphysics-c) %s (%s), %s precision, generic build\n",
+                   SPH_VERSION_STRING, SPH_GIT_REVISION, SPH_REAL_NAME);
             return 0;
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+            quiet = 1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            fprintf(stderr, "sphsolve: unknown option '%s' (try --help)\n", a);
+            return 2;
+        } else {
+            dir = a;
+            if (++ndirs > 1) {
+                fprintf(stderr, "sphsolve: more than one case directory given\n");
+                return 2;
+            }
         }
-        dir = argv[i];
     }
+    static struct sph_run run;
+    run.log = stdout;
+    run.quiet = quiet;
     struct sph_err err = {{0}};
-    char *path = sph_path_join(dir, "INDAT"), *text = NULL;
-    size_t len = 0;
-    struct sph_indat d;
-    enum sph_status st = sph_read_file(path, &text, &len, &err);
-    if (!st)
-        st = io_indat_read(text, len, path, &d, &err);
-    free(text);
-    free(path);
-    if (!st) {
-        path = sph_path_join(dir, "IPART");
-        st = sph_read_file(path, &text, &len, &err);
-        struct io_part p;
-        if (!st)
-            st = io_part_read(text, len, path, d.np, 0x7c, &p, &err);
-        if (!st)
-            io_part_free(&p);
-        free(text);
-        free(path);
-    }
+    enum sph_status st = load_case(&run, dir, &err);
     if (st) {
         fprintf(stderr, "sphsolve: %s\n", err.msg);
+        run_free(&run);
         return st;
     }
-    fprintf(stderr, "sphsolve: %d particles read; the time integration is not implemented yet\n",
-            d.np);
-    return 1;
+    if (!quiet)
+        printf("sphsolve %s: %s: np = %d (boundary %d, fixed %d), kernel %d, h = %.9g, "
+               "dt = %.9g, tmax = %.9g, out = %.9g, %s precision\n",
+               SPH_VERSION_STRING, dir, run.par.np, run.par.nb, run.par.nbf, run.opt.kernel,
+               (double)run.par.h, (double)run.dt, (double)run.par.tmax, (double)run.par.out,
+               SPH_REAL_NAME);
+    struct timespec a, b;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    st = simulation_run(&run, &err);
+    clock_gettime(CLOCK_MONOTONIC, &b);
+    double wall = (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
+    if (st) {
+        fprintf(stderr, "sphsolve: %s\n", err.msg);
+    } else if (!quiet) {
+        printf("done: %ld steps to t = %.9g s in %.1f s (%.3g particle-steps/s); %ld particle(s) "
+               "left the domain; %d PART files, %zu files written in %s\n",
+               run.itime, (double)run.time, wall,
+               wall > 0 ? (double)run.itime * run.par.np / wall : 0.0, run.removed, run.ngrab,
+               run.nwritten, dir);
+    }
+    output_close(&run);
+    run_free(&run);
+    return st;
 }

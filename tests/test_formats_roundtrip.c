@@ -146,7 +146,7 @@ static void small_files(void)
     io_restart_write(&a, &rs);
     CHECK_STR(a.data, "   18211  0.29802003E+01     149  0.17118869E-03\n");
     CHECK(io_restart_read(a.data, a.len, "RESTART", &rb, &err) == SPH_OK);
-    CHECK(rb.itime == 18211 && rb.ngrab == 149 && rb.time == 2.9802003f);
+    CHECK(rb.itime == 18211 && rb.ngrab == 149 && rb.time == 2.9802003);
 
     sb_clear(&a);
     struct sph_normal nr[2] = {{-1.0f, 0.0f, 1, 0, 1, 2, 3.75f, 0.2f},

@@ -1,0 +1,78 @@
+/* The pair interaction with dynamic boundaries (Dalrymple & Knio 2001):
+ * boundary particles are full SPH neighbours, so one body serves
+ * fluid-fluid and fluid-boundary pairs (SOLVER_SPEC.md §4.4):
+ *   dv_i/dt  = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + R f^4 + Pi_ij) grad_i W_ij
+ *   drho_i/dt = sum_j m_j v_ij . grad_i W_ij
+ *   de_i/dt  = 1/2 sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + R f^4 + Pi_ij) v_ij . grad_i W_ij
+ *   XSPH: u_i += sum_j m_j (v_j - v_i) W_ij / rhobar_ij
+ * Each accumulation is its own statement, in the legacy order: merging them
+ * would change the rounding. (frx, frz) = grad_i W_ij. */
+#ifndef SPH_PAIR_DYNAMIC_H
+#define SPH_PAIR_DYNAMIC_H
+
+#include "../run.h"
+#include "../viscosity/viscosity_artificial.h"
+
+/* Monaghan (2000) tensile-instability term R (W/W(dp))^4 */
+static inline sph_real tensile_term(const struct sph_run *run, int i, int j, sph_real wab)
+{
+    const struct sph_particles *p = &run->p;
+    sph_real fab = wab * run->par.od_wdeltap;
+    fab = fab * fab;
+    fab = fab * fab;
+    sph_real ra = p->p[i] > 0 ? R(0.01) * p->pr[i] : R(0.2) * r_fabs(p->pr[i]);
+    sph_real rb = p->p[j] > 0 ? R(0.01) * p->pr[j] : R(0.2) * r_fabs(p->pr[j]);
+    return (ra + rb) * fab;
+}
+
+static inline void pair_dynamic(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
+                                sph_real rr2, sph_real wab, sph_real frx, sph_real frz)
+{
+    struct sph_particles *p = &run->p;
+    const struct sph_params *k = &run->par;
+    sph_real *restrict ax = p->ax, *restrict az = p->az;
+    const sph_real *m = p->m;
+
+    const sph_real dux = p->u[i] - p->u[j];
+    const sph_real duz = p->w[i] - p->w[j];
+    const sph_real robar = R(0.5) * (p->rho[i] + p->rho[j]);
+    const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
+    const sph_real cbar = R(0.5) * (p->cs[i] + p->cs[j]);
+    const sph_real dot = (sph_real)(drx * dux + drz * duz);
+
+    run->visc_dt = r_max(dot / (rr2 + k->eta2), run->visc_dt);
+
+    sph_real p_v = p->pr[i] + p->pr[j];
+    if (k->tensile)
+        p_v = p_v + tensile_term(run, i, j, wab);
+
+    ax[i] = ax[i] - m[j] * p_v * frx;
+    az[i] = az[i] - m[j] * p_v * frz;
+    ax[j] = ax[j] + m[i] * p_v * frx;
+    az[j] = az[j] + m[i] * p_v * frz;
+
+    const sph_real pi_visc = viscosity_artificial(k, dot, rr2, cbar, robar);
+    ax[i] = ax[i] - m[j] * pi_visc * frx;
+    az[i] = az[i] - m[j] * pi_visc * frz;
+    ax[j] = ax[j] + m[i] * pi_visc * frx;
+    az[j] = az[j] + m[i] * pi_visc * frz;
+
+    const sph_real vgrad = frx * dux + frz * duz;
+    const sph_real term2 = R(0.5) * pi_visc * vgrad;
+    const sph_real term1 = R(0.5) * p_v * vgrad;
+    p->ate[i] = p->ate[i] + m[j] * (term1 + term2);
+    p->ate[j] = p->ate[j] + m[i] * (term1 + term2);
+
+    const sph_real dot2 = dux * frx + duz * frz;
+    p->ar[i] = p->ar[i] + m[j] * dot2;
+    p->ar[j] = p->ar[j] + m[i] * dot2;
+
+    const sph_real sj = m[j] * wab * one_over_rhobar;
+    p->ux[i] = p->ux[i] - dux * sj;
+    p->wx[i] = p->wx[i] - duz * sj;
+    const sph_real si = m[i] * wab * one_over_rhobar;
+    p->ux[j] = p->ux[j] + dux * si;
+    p->wx[j] = p->wx[j] + duz * si;
+}
+
+#endif

@@ -1,0 +1,194 @@
+#include "cells.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Cell of particle k (0-based cell number), or -1 outside the grid. */
+static int cell_of_particle(const struct sph_run *run, size_t k)
+{
+    const struct sph_cells *c = &run->cells;
+    const sph_real one_over_2h = run->par.one_over_2h;
+    const sph_real fx = (sph_real)(run->p.x[k] - c->xmin) * one_over_2h;
+    const sph_real fz = (sph_real)(run->p.z[k] - c->zmin) * one_over_2h;
+    /* truncation toward zero, as the legacy int(): (-1, 0) is cell 0 */
+    if (!(fx > -1 && fx < (sph_real)(1 << 30) && fz > -1 && fz < (sph_real)(1 << 30)))
+        return -1;
+    int icell = (int)fx, kcell = (int)fz;
+    if (SPH_OPT(run, periodic_x) && icell >= c->ncx)
+        icell = c->ncx - 1;
+    long ii = icell + (long)kcell * c->ncx;
+    return ii < c->nct ? (int)ii : -1;
+}
+
+static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
+{
+    size_t need = (size_t)c->nct + 1;
+    if (need <= c->cap)
+        return SPH_OK;
+    size_t cap = c->cap ? c->cap : 1024;
+    while (cap < need)
+        cap *= 2;
+    for (int k = 0; k < 2; k++) {
+        int *s = realloc(c->start[k], cap * sizeof *s);
+        if (!s)
+            return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+        c->start[k] = s;
+    }
+    c->cap = cap;
+    return SPH_OK;
+}
+
+static enum sph_status ensure_list(struct sph_cells *c, int kind, size_t n, struct sph_err *err)
+{
+    if (n <= c->list_cap[kind])
+        return SPH_OK;
+    int *l = realloc(c->list[kind], (n ? n : 1) * sizeof *l);
+    if (!l)
+        return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
+    c->list[kind] = l;
+    c->list_cap[kind] = n;
+    return SPH_OK;
+}
+
+enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_params *k = &run->par;
+    struct sph_cells *c = &run->cells;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    const size_t n = run->p.n, nb = (size_t)k->nb;
+    /* extent of the boundary particles (from particle 1, strict tests) */
+    sph_real xmin = (sph_real)x[0], xmax = (sph_real)x[0];
+    sph_real zmin = (sph_real)z[0], zmax = (sph_real)z[0];
+    for (size_t i = 1; i < nb; i++) {
+        if (x[i] > xmax)
+            xmax = (sph_real)x[i];
+        if (x[i] < xmin)
+            xmin = (sph_real)x[i];
+        if (z[i] > zmax)
+            zmax = (sph_real)z[i];
+        if (z[i] < zmin)
+            zmin = (sph_real)z[i];
+    }
+    run->xmax_container = xmax;
+    run->xmin_container = xmin;
+    run->zmin_container = zmin;
+    for (size_t i = nb; i < n; i++) {
+        if (x[i] > xmax)
+            xmax = (sph_real)x[i];
+        if (x[i] < xmin)
+            xmin = (sph_real)x[i];
+        if (z[i] > zmax)
+            zmax = (sph_real)z[i];
+        if (z[i] < zmin)
+            zmin = (sph_real)z[i];
+    }
+    /* a margin of h/10 keeps the extreme particles inside the grid */
+    xmax = xmax + R(0.1) * k->h;
+    xmin = xmin - R(0.1) * k->h;
+    zmax = zmax + R(0.1) * k->h;
+    zmin = zmin - R(0.1) * k->h;
+    run->zmax_ini = zmax;
+    run->xtrash = R(2.0) * xmax;
+    run->ztrash = R(0.0);
+    k->one_over_h = R(1.0) / k->h;
+    k->one_over_2h = R(1.0) / (R(2.0) * k->h);
+    sph_real fx = (xmax - xmin) * k->one_over_2h, fz = (zmax - zmin) * k->one_over_2h;
+    if (!(fx >= 0 && fz >= 0 && fx < 1e8 && fz < 1e8))
+        return sph_fail(err, SPH_EINPUT,
+                        "%s/IPART: the particles span %g x %g m, too large a grid for h = %g",
+                        run->dir, (double)(xmax - xmin), (double)(zmax - zmin), (double)k->h);
+    c->ncx = (int)fx + 1;
+    c->ncz = (int)fz + 1;
+    c->xmin = xmin;
+    c->zmin = zmin;
+    c->zcontrol = zmin + (sph_real)(c->ncz * 2) * k->h;
+    c->nct = c->ncx * c->ncz;
+    c->ncz_ini = c->ncz;
+    c->nct_ini = c->nct;
+    c->cell_of = malloc((n ? n : 1) * sizeof *c->cell_of);
+    if (!c->cell_of)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    /* fixed boundary particles are binned once */
+    for (size_t i = 0; i < (size_t)k->nbf; i++) {
+        c->cell_of[i] = cell_of_particle(run, i);
+        if (c->cell_of[i] < 0)
+            return sph_fail(err, SPH_EINPUT, "%s/IPART:%zu: fixed boundary particle outside the grid",
+                            run->dir, i + 1);
+    }
+    enum sph_status st = ensure_cells(c, err);
+    if (!st)
+        st = ensure_list(c, KIND_BOUNDARY, nb, err);
+    if (!st)
+        st = ensure_list(c, KIND_FLUID, n - nb, err);
+    return st;
+}
+
+/* Counting sort of particles [i0, i1) into the lists of one kind; the
+ * order inside a cell is ascending particle index, as the legacy lists. */
+static void build_kind(struct sph_cells *c, int kind, size_t i0, size_t i1)
+{
+    int *start = c->start[kind];
+    memset(start, 0, ((size_t)c->nct + 1) * sizeof *start);
+    for (size_t i = i0; i < i1; i++)
+        if (c->cell_of[i] >= 0)
+            start[c->cell_of[i] + 1]++;
+    for (int cc = 0; cc < c->nct; cc++)
+        start[cc + 1] += start[cc];
+    /* fill, using start[] shifted by one as the insertion cursor */
+    int *list = c->list[kind];
+    for (size_t i = i0; i < i1; i++) {
+        int cc = c->cell_of[i];
+        if (cc >= 0)
+            list[start[cc]++] = (int)i;
+    }
+    for (int cc = c->nct; cc > 0; cc--)
+        start[cc] = start[cc - 1];
+    start[0] = 0;
+}
+
+enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_cells *c = &run->cells;
+    const struct sph_params *k = &run->par;
+    limits_check(run);
+    enum sph_status st = ensure_cells(c, err);
+    if (st)
+        return st;
+    const size_t n = run->p.n, nb = (size_t)k->nb, nbf = (size_t)k->nbf;
+    for (size_t i = nb; i < n; i++) {
+        if (!run->p.flag[i]) {
+            c->cell_of[i] = -1;
+            continue;
+        }
+        c->cell_of[i] = cell_of_particle(run, i);
+        if (c->cell_of[i] < 0)
+            return sph_fail(err, SPH_EFAIL,
+                            "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
+                            "cell grid",
+                            run->itime + 1, (double)run->time, i + 1, (double)run->p.x[i],
+                            (double)run->p.z[i]);
+    }
+    build_kind(c, KIND_FLUID, nb, n);
+    /* moving boundaries are binned only when something moves */
+    for (size_t i = nbf; i < nb; i++) {
+        c->cell_of[i] = run->moving_objects ? cell_of_particle(run, i) : -1;
+        if (run->moving_objects && c->cell_of[i] < 0)
+            return sph_fail(err, SPH_EFAIL,
+                            "step %ld, t = %.9g s: moving boundary particle %zu at (%.9g, %.9g) "
+                            "is outside the cell grid",
+                            run->itime + 1, (double)run->time, i + 1, (double)run->p.x[i],
+                            (double)run->p.z[i]);
+    }
+    build_kind(c, KIND_BOUNDARY, 0, nb);
+    return SPH_OK;
+}
+
+void cells_free(struct sph_cells *c)
+{
+    for (int k = 0; k < 2; k++) {
+        free(c->start[k]);
+        free(c->list[k]);
+    }
+    free(c->cell_of);
+    memset(c, 0, sizeof *c);
+}

@@ -1,0 +1,19 @@
+/* The cell grid of side 2h and its per-cell particle lists
+ * (SOLVER_SPEC.md §1.4, §4.1). */
+#ifndef SPH_CELLS_H
+#define SPH_CELLS_H
+
+#include "run.h"
+
+/* Domain limits and the initial grid, from the particle extents. */
+enum sph_status cells_init(struct sph_run *run, struct sph_err *err);
+/* The "N()" block of every integrator stage: remove or wrap particles
+ * that left the domain, adjust the grid height, and rebuild the lists. */
+enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err);
+void cells_free(struct sph_cells *c);
+
+/* check_limits: particles outside the container are parked at
+ * (xtrash, ztrash) with flag 0; the grid follows the fluid upward. */
+void limits_check(struct sph_run *run);
+
+#endif

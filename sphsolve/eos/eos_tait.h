@@ -1,0 +1,29 @@
+/* Tait equation of state: p = B ((rho/rho0)^gamma - 1) with the integer
+ * gamma, c = c0 (rho/rho0)^3 (SOLVER_SPEC.md §5.1). */
+#ifndef SPH_EOS_TAIT_H
+#define SPH_EOS_TAIT_H
+
+#include "../run.h"
+
+/* x^n by binary powering, as the legacy's integer power (libgcc __powisf2)
+ * computes it: the operation order decides the last bit. */
+static inline sph_real powi_legacy(sph_real x, int n)
+{
+    unsigned m = n < 0 ? 0u - (unsigned)n : (unsigned)n;
+    sph_real y = (m % 2) ? x : R(1.0);
+    while (m >>= 1) {
+        x = x * x;
+        if (m % 2)
+            y = y * x;
+    }
+    return n < 0 ? R(1.0) / y : y;
+}
+
+static inline void eos_tait(const struct sph_params *k, sph_real rho, sph_real *p, sph_real *cs)
+{
+    sph_real r = rho / k->rho0;
+    *p = k->B * (powi_legacy(r, k->i_gamma) - R(1.0));
+    *cs = k->cs0 * (r * r * r);
+}
+
+#endif

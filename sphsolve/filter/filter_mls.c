@@ -1,0 +1,173 @@
+/* MLS density filter (SOLVER_SPEC.md §6.2): per fluid particle the moment
+ * matrix A = sum_j V_j W_ij [1, x_ij, z_ij]^T [1, x_ij, z_ij] (with the
+ * self term), beta = A^-1 e_1, and rho_i = sum_j m_j (beta0 + beta1 . x_ij)
+ * W_ij, which reproduces linear density fields exactly. A is inverted by
+ * the legacy's unpivoted Crout LU, singular cases fall back to Shepard. */
+#include "../eos/eos.h"
+#include "../kernel/kernel.h"
+#include "filter.h"
+
+enum { A11, A12, A13, A22, A23, A33 };
+
+static inline void mls_moments_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
+                                    sph_real rr2)
+{
+    struct sph_particles *p = &run->p;
+    if (i < run->par.nb || j < run->par.nb)
+        return;
+    sph_real wab, frx, frz;
+    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
+    const sph_real vj = p->pvol[j], vi = p->pvol[i];
+    sph_real *ai = p->mls + 6 * (size_t)i, *aj = p->mls + 6 * (size_t)j;
+    ai[A11] = ai[A11] + wab * vj;
+    ai[A12] = (sph_real)(ai[A12] + drx * wab * vj);
+    ai[A13] = (sph_real)(ai[A13] + drz * wab * vj);
+    ai[A22] = (sph_real)(ai[A22] + drx * drx * wab * vj);
+    ai[A23] = (sph_real)(ai[A23] + drx * drz * wab * vj);
+    ai[A33] = (sph_real)(ai[A33] + drz * drz * wab * vj);
+    aj[A11] = aj[A11] + wab * vi;
+    aj[A12] = (sph_real)(aj[A12] - drx * wab * vi);
+    aj[A13] = (sph_real)(aj[A13] - drz * wab * vi);
+    aj[A22] = (sph_real)(aj[A22] + drx * drx * wab * vi);
+    aj[A23] = (sph_real)(aj[A23] + drx * drz * wab * vi);
+    aj[A33] = (sph_real)(aj[A33] + drz * drz * wab * vi);
+}
+
+static inline void mls_density_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
+                                    sph_real rr2)
+{
+    struct sph_particles *p = &run->p;
+    if (i < run->par.nb || j < run->par.nb)
+        return;
+    sph_real wab, frx, frz;
+    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
+    const sph_real wi = (sph_real)((p->beta0[i] + p->beta1x[i] * drx + p->beta1z[i] * drz) * wab);
+    const sph_real wj = (sph_real)((p->beta0[j] - p->beta1x[j] * drx - p->beta1z[j] * drz) * wab);
+    p->rho_sum[i] = p->rho_sum[i] + p->m[j] * wi;
+    p->rho_sum[j] = p->rho_sum[j] + p->m[i] * wj;
+}
+
+#define SWEEP_NAME sweep_mls_moments
+#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) mls_moments_pair(run, i, j, drx, drz, rr2)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_PAIR
+
+#define SWEEP_NAME sweep_mls_density
+#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) mls_density_pair(run, i, j, drx, drz, rr2)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_PAIR
+
+/* Crout LU without pivoting (unit upper triangle), with the legacy's
+ * singularity tests. lu holds U above the diagonal and L on and below it.
+ * Returns 1 when the matrix is taken as singular. */
+static int lu_decompose(const sph_real a[3][3], sph_real lu[3][3])
+{
+    sph_real amax = R(0.0), rowmin = R(10.0e8);
+    for (int i = 0; i < 3; i++) {
+        sph_real row = R(0.0);
+        for (int j = 0; j < 3; j++) {
+            sph_real t = r_fabs(a[i][j]);
+            row = row + t;
+            if (t > amax)
+                amax = t;
+        }
+        if (row < rowmin)
+            rowmin = row;
+    }
+    if (amax < R(1.0e-8) || rowmin < R(1.0e-16))
+        return 1;
+    sph_real l[3][3] = {{0}}, u[3][3] = {{0}};
+    for (int i = 0; i < 3; i++)
+        l[i][0] = a[i][0];
+    for (int j = 0; j < 3; j++)
+        u[0][j] = a[0][j] / l[0][0];
+    for (int j = 1; j < 3; j++) {
+        for (int i = j; i < 3; i++) {
+            sph_real s = R(0.0);
+            for (int k = 0; k < j; k++)
+                s = s + l[i][k] * u[k][j];
+            l[i][j] = a[i][j] - s;
+        }
+        u[j][j] = R(1.0);
+        for (int i = j + 1; i < 3; i++) {
+            sph_real s = R(0.0);
+            for (int k = 0; k < j; k++)
+                s = s + l[j][k] * u[k][i];
+            u[j][i] = (a[j][i] - s) / l[j][j];
+        }
+    }
+    sph_real dmin = R(1.0e8), dmax = -R(1.0e8);
+    for (int i = 0; i < 3; i++) {
+        if (l[i][i] > dmax)
+            dmax = l[i][i];
+        if (l[i][i] < dmin)
+            dmin = l[i][i];
+    }
+    if (r_fabs(dmin) < R(1E-14) * r_fabs(dmax))
+        return 1;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            lu[i][j] = j > i ? u[i][j] : l[i][j];
+    return 0;
+}
+
+/* solves (LU) x = b by forward and back substitution */
+static void lu_solve(const sph_real lu[3][3], const sph_real b[3], sph_real x[3])
+{
+    sph_real y[3];
+    y[0] = b[0] / lu[0][0];
+    for (int i = 1; i < 3; i++) {
+        sph_real s = R(0.0);
+        for (int j = 0; j < i; j++)
+            s = s + lu[i][j] * y[j];
+        y[i] = (b[i] - s) / lu[i][i];
+    }
+    x[2] = y[2];
+    for (int i = 1; i >= 0; i--) {
+        sph_real s = R(0.0);
+        for (int j = i + 1; j < 3; j++)
+            s = s + lu[i][j] * x[j];
+        x[i] = y[i] - s;
+    }
+}
+
+void filter_mls(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    const sph_real adh = run->par.adh;
+    const size_t nb = (size_t)run->par.nb;
+    for (size_t i = nb; i < p->n; i++) {
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->rho_sum[i] = 0;
+        for (int e = 0; e < 6; e++)
+            p->mls[6 * i + e] = 0;
+    }
+    sweep_mls_moments(run, NULL);
+    for (size_t i = nb; i < p->n; i++) {
+        sph_real *m = p->mls + 6 * i;
+        m[A11] = m[A11] + adh * p->m[i] / p->rho[i];
+        const sph_real a[3][3] = {
+            {m[A11], m[A12], m[A13]}, {m[A12], m[A22], m[A23]}, {m[A13], m[A23], m[A33]}};
+        sph_real lu[3][3];
+        if (lu_decompose(a, lu)) {
+            p->beta0[i] = R(1.0) / m[A11];
+            p->beta1x[i] = 0;
+            p->beta1z[i] = 0;
+        } else {
+            const sph_real e1[3] = {R(1.0), R(0.0), R(0.0)};
+            sph_real col[3];
+            lu_solve(lu, e1, col);
+            p->beta0[i] = col[0];
+            p->beta1x[i] = col[1];
+            p->beta1z[i] = col[2];
+        }
+    }
+    sweep_mls_density(run, NULL);
+    for (size_t i = nb; i < p->n; i++) {
+        p->rho_sum[i] = p->rho_sum[i] + p->beta0[i] * adh * p->m[i];
+        p->rho[i] = p->rho_sum[i];
+        eos_particle(run, i);
+    }
+}

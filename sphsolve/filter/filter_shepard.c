@@ -1,0 +1,43 @@
+#include "../eos/eos.h"
+#include "../kernel/kernel.h"
+#include "filter.h"
+
+static inline void shepard_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
+                                sph_real rr2)
+{
+    struct sph_particles *p = &run->p;
+    const int nb = run->par.nb;
+    if (i < nb || j < nb)
+        return;
+    sph_real wab, frx, frz;
+    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
+    p->sum_wab[i] = p->sum_wab[i] + wab * p->pvol[j];
+    p->rho_sum[i] = p->rho_sum[i] + p->m[j] * wab;
+    p->sum_wab[j] = p->sum_wab[j] + wab * p->pvol[i];
+    p->rho_sum[j] = p->rho_sum[j] + p->m[i] * wab;
+}
+
+#define SWEEP_NAME sweep_shepard
+#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) shepard_pair(run, i, j, drx, drz, rr2)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_PAIR
+
+void filter_shepard(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    const sph_real adh = run->par.adh;
+    for (size_t i = (size_t)run->par.nstart - 1; i < p->n; i++) {
+        p->sum_wab[i] = 0;
+        p->rho_sum[i] = 0;
+    }
+    sweep_shepard(run, NULL);
+    for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
+        /* self contribution W(0) */
+        p->sum_wab[i] = p->sum_wab[i] + adh * p->m[i] / p->rho[i];
+        p->rho_sum[i] = p->rho_sum[i] + adh * p->m[i];
+        p->rho[i] = p->rho_sum[i] / p->sum_wab[i];
+        p->pvol[i] = p->m[i] / p->rho[i];
+        eos_particle(run, i);
+    }
+}

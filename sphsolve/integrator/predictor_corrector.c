@@ -1,0 +1,91 @@
+/* Predictor-corrector (SOLVER_SPEC.md §2.4): a half step with the rates at
+ * t, the rates again at t + dt/2, and the final state extrapolated as
+ * y = 2 y_half - y_0 (two rounded operations, as in the legacy; not
+ * simplified to y_0 + dt f). Both stages use dt2 = dt_n/2, while the step
+ * leaves min(dt_predictor, dt_corrector) for the next step. */
+#include "integrator.h"
+
+#include "../boundary/dbc.h"
+#include "../cells.h"
+#include "../eos/eos.h"
+#include "../interaction.h"
+#include "../objects/gate.h"
+#include "../timestep.h"
+
+/* refresh lists, sweep, gravity and XSPH */
+static enum sph_status rates(struct sph_run *run, struct sph_err *err)
+{
+    enum sph_status st = cells_refresh(run, err);
+    if (st)
+        return st;
+    interaction_forces(run);
+    interaction_correct(run);
+    return SPH_OK;
+}
+
+enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb, first = (size_t)run->par.nstart - 1;
+    const sph_real dt2 = R(0.5) * run->dt;
+    enum sph_status st;
+
+    /* predictor */
+    if ((st = rates(run, err)))
+        return st;
+    if (run->par.variable_dt)
+        run->ddt_p = timestep_variable(run);
+    for (size_t i = first; i < n; i++) {
+        p->xo[i] = p->x[i];
+        p->zo[i] = p->z[i];
+        p->uo[i] = p->u[i];
+        p->wo[i] = p->w[i];
+        p->rhoo[i] = p->rho[i];
+        p->teo[i] = p->te[i];
+    }
+    for (size_t i = nb; i < n; i++) {
+        p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->te[i] = p->teo[i] + dt2 * p->tedot[i];
+        eos_particle(run, i);
+    }
+    dbc_predict(run, dt2);
+    for (size_t i = nb; i < n; i++) {
+        p->x[i] = p->xo[i] + dt2 * p->xdot[i];
+        p->z[i] = p->zo[i] + dt2 * p->zdot[i];
+    }
+    stage_update(n - nb, p->u + nb, p->uo + nb, p->udot + nb, dt2);
+    stage_update(n - nb, p->w + nb, p->wo + nb, p->wdot + nb, dt2);
+
+    /* corrector */
+    if ((st = rates(run, err)))
+        return st;
+    if (run->par.variable_dt) {
+        run->ddt_c = timestep_variable(run);
+        run->dt = r_min(run->ddt_p, run->ddt_c);
+    }
+    stage_update(n - nb, p->rho + nb, p->rhoo + nb, p->rdot + nb, dt2);
+    stage_update(n - nb, p->te + nb, p->teo + nb, p->tedot + nb, dt2);
+    dbc_correct_half(run, dt2);
+    for (size_t i = nb; i < n; i++) {
+        p->x[i] = p->xo[i] + dt2 * p->xdot[i];
+        p->z[i] = p->zo[i] + dt2 * p->zdot[i];
+    }
+    stage_update(n - nb, p->u + nb, p->uo + nb, p->udot + nb, dt2);
+    stage_update(n - nb, p->w + nb, p->wo + nb, p->wdot + nb, dt2);
+    for (size_t i = nb; i < n; i++) {
+        p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->te[i] = R(2.0) * p->te[i] - p->teo[i];
+        eos_particle(run, i);
+    }
+    dbc_correct_final(run);
+    for (size_t i = nb; i < n; i++) {
+        p->x[i] = R(2.0) * p->x[i] - p->xo[i];
+        p->z[i] = R(2.0) * p->z[i] - p->zo[i];
+        p->u[i] = R(2.0) * p->u[i] - p->uo[i];
+        p->w[i] = R(2.0) * p->w[i] - p->wo[i];
+    }
+    gate_move(run);
+    return SPH_OK;
+}

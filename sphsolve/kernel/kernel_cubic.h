@@ -1,0 +1,48 @@
+/* Cubic spline kernel, W = 10/(7 pi h^2) (1 - 1.5 q^2 + 0.75 q^3) for q <= 1
+ * and 10/(7 pi h^2) (2 - q)^3 / 4 for 1 < q < 2. The branch tests r^2 > h^2,
+ * as the legacy does (SOLVER_SPEC.md §4.3, §12 item 14). */
+#ifndef SPH_KERNEL_CUBIC_H
+#define SPH_KERNEL_CUBIC_H
+
+#include "../run.h"
+
+static inline void kernel_cubic_init(struct sph_params *k, sph_real pi)
+{
+    sph_real a1 = R(10.0) / (pi * R(7.0));
+    k->a2 = a1 / k->h2;
+    k->aa = a1 / (k->h2 * k->h);
+    k->adh = k->a2;
+    k->a24 = R(0.25) * k->a2;
+    k->c1 = -R(3.0) * k->aa;
+    k->d1 = R(9.0) * k->aa / R(4.0);
+    k->c2 = -R(3.0) * k->aa / R(4.0);
+    /* tensile correction at dp = h/1.5 */
+    sph_real dp = R(1.0) / R(1.5);
+    sph_real wdp = k->a2 * (R(1.0) - R(1.5) * dp * dp + R(0.75) * dp * dp * dp);
+    k->od_wdeltap = R(1.0) / wdp;
+    k->tensile = 1;
+}
+
+static inline void kernel_cubic(const struct sph_params *k, sph_real rr2, sph_pos drx, sph_pos drz,
+                                sph_real *wab, sph_real *frx, sph_real *frz)
+{
+    sph_real rad = r_sqrt(rr2);
+    sph_real qq = rad / k->h;
+    sph_real fac;
+    if (rr2 > k->h2) {
+        sph_real tmq = R(2.0) - qq;
+        sph_real tm2 = tmq * tmq;
+        sph_real tm3 = tm2 * tmq;
+        *wab = k->a24 * tm3;
+        fac = k->c2 * tm2 / rad;
+    } else {
+        sph_real q2 = qq * qq;
+        sph_real q3 = q2 * qq;
+        *wab = k->a2 * (R(1.0) - R(1.5) * q2 + R(0.75) * q3);
+        fac = (k->c1 * qq + k->d1 * q2) / rad;
+    }
+    *frx = (sph_real)(fac * drx);
+    *frz = (sph_real)(fac * drz);
+}
+
+#endif

@@ -1,0 +1,31 @@
+/* Gaussian kernel, truncated at 2h by the pair search:
+ * W = a2 exp(-q^2), a2 = 1/(pi h^2); SOLVER_SPEC.md §4.3. */
+#ifndef SPH_KERNEL_GAUSSIAN_H
+#define SPH_KERNEL_GAUSSIAN_H
+
+#include "../run.h"
+
+static inline void kernel_gaussian_init(struct sph_params *k, sph_real pi)
+{
+    sph_real a1 = R(1.0) / pi;
+    k->a2 = a1 / (k->h * k->h);
+    k->aa = a1 / (k->h * k->h * k->h);
+    k->adh = k->a2;
+    k->f1 = -R(2.0) * k->aa / R(1.0);
+    k->od_wdeltap = R(1.0) / (k->a2 * r_exp(-R(0.5) / R(1.0)));
+    k->tensile = 1;
+}
+
+static inline void kernel_gaussian(const struct sph_params *k, sph_real rr2, sph_pos drx,
+                                   sph_pos drz, sph_real *wab, sph_real *frx, sph_real *frz)
+{
+    sph_real rad = r_sqrt(rr2);
+    sph_real qq = rad / k->h;
+    sph_real e = r_exp(-(qq * qq) / R(1.0));
+    *wab = k->a2 * e;
+    sph_real fac = k->f1 * qq * e / rad;
+    *frx = (sph_real)(fac * drx);
+    *frz = (sph_real)(fac * drz);
+}
+
+#endif

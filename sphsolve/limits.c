@@ -1,0 +1,44 @@
+/* check_limits (SOLVER_SPEC.md §7): a fluid particle that leaves the
+ * container is removed from the computation (flag 0) and parked at
+ * (xtrash, ztrash); the grid has no top and follows the highest fluid
+ * particle upward, and shrinks back to its initial height. */
+#include "cells.h"
+
+void limits_check(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    struct sph_cells *c = &run->cells;
+    const struct sph_params *k = &run->par;
+    sph_real zmax = 0;
+    long ncases = 0;
+    for (size_t i = (size_t)k->nb; i < p->n; i++) {
+        if (p->z[i] > zmax)
+            zmax = (sph_real)p->z[i];
+        if (p->flag[i] == 1 && (p->x[i] > run->xmax_container || p->x[i] < run->xmin_container ||
+                                p->z[i] < run->zmin_container)) {
+            if (!run->quiet)
+                fprintf(run->log,
+                        "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",
+                        i + 1, (double)run->time, (double)p->x[i], (double)p->z[i]);
+            p->flag[i] = 0;
+            ncases++;
+            p->x[i] = run->xtrash;
+            p->z[i] = run->ztrash;
+            p->u[i] = 0;
+            p->w[i] = 0;
+            p->uo[i] = 0;
+            p->wo[i] = 0;
+        }
+    }
+    run->removed += ncases;
+    sph_real differ = zmax - c->zcontrol;
+    if (differ > 0) {
+        int nn = (int)(differ * k->one_over_2h) + 1;
+        zmax = c->zcontrol + k->two_h * (sph_real)nn;
+        c->ncz = (int)((zmax - c->zmin) * k->one_over_2h) + 1;
+        c->nct = c->ncx * c->ncz;
+    } else {
+        c->nct = c->nct_ini;
+        c->ncz = c->ncz_ini;
+    }
+}

@@ -1,0 +1,376 @@
+#include "load.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cells.h"
+#include "eos/eos.h"
+#include "fileio.h"
+#include "io_indat.h"
+#include "io_objects.h"
+#include "io_part.h"
+#include "io_restart.h"
+#include "particles.h"
+
+struct indat_ctx {
+    const char *path;
+    const int *lines;
+};
+
+static int line_of(const char *key)
+{
+    for (int i = 0; i < IO_INDAT_NFIELDS; i++)
+        if (!strcmp(io_indat_fields[i].key, key))
+            return i;
+    return 0;
+}
+
+static enum sph_status bad_int(const struct indat_ctx *x, const char *key, const char *what, int v,
+                               struct sph_err *err)
+{
+    return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%d'", x->path,
+                    x->lines[line_of(key)], key, what, v);
+}
+
+static enum sph_status bad_real(const struct indat_ctx *x, const char *key, const char *what,
+                                double v, struct sph_err *err)
+{
+    return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%.9g'", x->path,
+                    x->lines[line_of(key)], key, what, v);
+}
+
+static int positive(double v) { return isfinite(v) && v > 0; }
+
+/* What this solver implements; anything else is refused, naming the field. */
+static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_indat *d,
+                                   struct sph_err *err)
+{
+    if (d->i_kernel != 1 && d->i_kernel != 2 && d->i_kernel != 3 && d->i_kernel != 5)
+        return bad_int(x, "i_kernel", "1 (Gaussian), 2 (quadratic), 3 (cubic spline) or 5 (Wendland)",
+                       d->i_kernel, err);
+    if (d->i_algorithm != 1)
+        return bad_int(x, "i_algorithm",
+                       "1 (predictor-corrector; Verlet, symplectic and Beeman are not "
+                       "implemented yet)",
+                       d->i_algorithm, err);
+    if (d->i_densityFilter < 0 || d->i_densityFilter > 2)
+        return bad_int(x, "i_densityFilter", "0 (none), 1 (Shepard) or 2 (MLS)", d->i_densityFilter,
+                       err);
+    if (d->i_densityFilter > 0 && d->ndt_FilterPerform < 1)
+        return bad_int(x, "ndt_FilterPerform", "a filter period >= 1 step", d->ndt_FilterPerform,
+                       err);
+    if (d->i_viscos != 1)
+        return bad_int(x, "i_viscos",
+                       "1 (artificial; laminar and SPS viscosity are not implemented yet)",
+                       d->i_viscos, err);
+    if (d->iBC != 2)
+        return bad_int(x, "iBC",
+                       "2 (dynamic boundaries; repulsive boundaries are not implemented yet)",
+                       d->iBC, err);
+    if (d->ndt_DBCPerform < 1)
+        return bad_int(x, "ndt_DBCPerform", "a correction period >= 1 step", d->ndt_DBCPerform, err);
+    static const char *const per[3] = {"i_periodicOBs(1)", "i_periodicOBs(2)", "i_periodicOBs(3)"};
+    for (int a = 0; a < 3; a++)
+        if (d->i_periodicOBs[a] != 0)
+            return bad_int(x, per[a], "0 (periodic boundaries are not implemented yet)",
+                           d->i_periodicOBs[a], err);
+    if (d->i_EoS != 1)
+        return bad_int(x, "i_EoS", "1 (Tait; the ideal-gas and Morris equations are not "
+                                   "implemented yet)",
+                       d->i_EoS, err);
+    if (d->i_kernelcorrection != 0)
+        return bad_int(x, "i_kernelcorrection",
+                       "0 (kernel corrections are not implemented yet)", d->i_kernelcorrection,
+                       err);
+    if (d->iRiemannSolver != 0)
+        return bad_int(x, "iRiemannSolver", "0 (Riemann solvers are not implemented yet)",
+                       d->iRiemannSolver, err);
+    if (d->i_vort != 0)
+        return bad_int(x, "i_vort", "0 (vorticity output is not implemented yet)", d->i_vort, err);
+    if (d->i_restartRun < 0 || d->i_restartRun > 3)
+        return bad_int(x, "i_restartRun", "0, 1, 2 or 3", d->i_restartRun, err);
+    if (d->np < 1)
+        return bad_int(x, "np", "a particle count >= 1", d->np, err);
+    if (d->nb < 0 || d->nb > d->np)
+        return bad_int(x, "nb", "a boundary count between 0 and np", d->nb, err);
+    if (d->nbf < 0 || d->nbf > d->nb)
+        return bad_int(x, "nbf", "a fixed-boundary count between 0 and nb", d->nbf, err);
+    if (!positive(d->h))
+        return bad_real(x, "h", "a smoothing length > 0", d->h, err);
+    if (!positive(d->dt))
+        return bad_real(x, "dt", "a time step > 0", d->dt, err);
+    if (!positive(d->out))
+        return bad_real(x, "out", "an output interval > 0", d->out, err);
+    if (!isfinite(d->tmax))
+        return bad_real(x, "tmax", "a finite end time", d->tmax, err);
+    if (d->ivar_dt == 1 && !positive(d->CFL_number))
+        return bad_real(x, "CFL_number", "a Courant number > 0", d->CFL_number, err);
+    if (!positive(d->rho0))
+        return bad_real(x, "rho0", "a density > 0", d->rho0, err);
+    if (!positive(d->B))
+        return bad_real(x, "B", "a Tait constant > 0", d->B, err);
+    if (!isfinite(d->viscos_val) || d->viscos_val < 0)
+        return bad_real(x, "viscos_val", "a viscosity >= 0", d->viscos_val, err);
+    if (!isfinite(d->trec_ini) || !isfinite(d->dtrec_det) || !isfinite(d->t_sta_det) ||
+        !isfinite(d->t_end_det))
+        return bad_real(x, "trec_ini", "finite output times", d->trec_ini, err);
+    return SPH_OK;
+}
+
+static void take_indat(struct sph_run *run, const struct sph_indat *d)
+{
+    struct sph_options *o = &run->opt;
+    o->kernel = d->i_kernel;
+    o->integrator = d->i_algorithm;
+    o->density_filter = d->i_densityFilter;
+    o->filter_period = d->ndt_FilterPerform;
+    o->kernel_correction = d->i_kernelcorrection;
+    o->viscosity = d->i_viscos;
+    o->eos = d->i_EoS;
+    o->boundary = d->iBC;
+    o->dbc_period = d->ndt_DBCPerform;
+    o->riemann = d->iRiemannSolver;
+    o->periodic_x = d->i_periodicOBs[0] == 1;
+    struct sph_params *k = &run->par;
+    k->np = d->np;
+    k->nb = d->nb;
+    k->nbf = d->nbf;
+    k->lattice = d->lattice;
+    k->variable_dt = d->ivar_dt == 1;
+    k->restart = d->i_restartRun;
+    k->vorticity = d->i_vort;
+    k->h_swl = d->h_SWL;
+    k->B = d->B;
+    k->gamma = d->gamma;
+    k->coef = d->coef;
+    k->eps = d->eps;
+    k->rho0 = d->rho0;
+    k->viscos_val = d->viscos_val;
+    k->visc_wall = d->visc_wall;
+    k->vlx = d->vlx;
+    k->vlz = d->vlz;
+    k->dx0 = (sph_real)d->dx;
+    k->dz0 = (sph_real)d->dz;
+    k->h = d->h;
+    k->dt_initial = d->dt;
+    k->tmax = d->tmax;
+    k->out = d->out;
+    k->trec_ini = d->trec_ini;
+    k->dtrec_det = d->dtrec_det;
+    k->t_sta_det = d->t_sta_det;
+    k->t_end_det = d->t_end_det;
+    k->cfl = d->CFL_number;
+}
+
+/* Reads an optional feature file: a missing one means "no such object". */
+static enum sph_status read_optional(struct sph_run *run, const char *name, char **text,
+                                     size_t *len, char **path, struct sph_err *err)
+{
+    *path = sph_path_join(run->dir, name);
+    if (!*path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    *text = NULL;
+    *len = 0;
+    enum sph_status st = sph_read_file(*path, text, len, err);
+    if (st == SPH_EINPUT) { /* absent */
+        *text = NULL;
+        return SPH_OK;
+    }
+    return st;
+}
+
+static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
+{
+    char *text, *path;
+    size_t len;
+    enum sph_status st;
+    struct sph_params *k = &run->par;
+
+    if ((st = read_optional(run, "gate", &text, &len, &path, err)))
+        goto out;
+    if (text) {
+        struct sph_gate_file g;
+        st = io_gate_read(text, len, path, &g, err);
+        if (!st && g.flag == 1 && g.n > 0) {
+            const struct sph_gate_block *b = &g.gates[0];
+            if (b->first < k->nbf + 1 || b->last > k->nb || b->first > b->last + 1)
+                st = sph_fail(err, SPH_EINPUT,
+                              "%s:2: gate particles: expected a range within the moving "
+                              "boundaries %d..%d, got '%d..%d'",
+                              path, k->nbf + 1, k->nb, b->first, b->last);
+            run->gate = (struct sph_gate){1, b->first, b->last, b->vx, b->vz, b->t_start};
+        }
+        io_gate_free(&g);
+        free(text);
+    }
+    free(path);
+    if (st)
+        return st;
+
+    if ((st = read_optional(run, "wavemaker", &text, &len, &path, err)))
+        goto out;
+    if (text) {
+        struct sph_wavemaker_file w;
+        st = io_wavemaker_read(text, len, path, &w, err);
+        if (!st && w.flag == 1)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: wavemaker flag: expected 0 (wavemakers are not implemented "
+                          "yet), got '1'",
+                          path);
+        io_wavemaker_free(&w);
+        free(text);
+    }
+    free(path);
+    if (st)
+        return st;
+
+    if ((st = read_optional(run, "Tsunami_Landslide.txt", &text, &len, &path, err)))
+        goto out;
+    if (text) {
+        struct sph_wedge_file w;
+        st = io_wedge_read(text, len, path, &w, err);
+        if (!st && w.flag == 1)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: iopt_RaichlenWedge: expected 0 (sliding wedges are not "
+                          "implemented yet), got '1'",
+                          path);
+        free(text);
+    }
+    free(path);
+    if (st)
+        return st;
+
+    if ((st = read_optional(run, "Floating_Bodies.txt", &text, &len, &path, err)))
+        goto out;
+    if (text) {
+        /* only the flag matters until floating bodies exist */
+        struct sph_bodies_file b;
+        st = io_bodies_read(text, len, path, &b, err);
+        if (!st && b.flag == 1)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: iopt_FloatingBodies: expected 0 (floating bodies are not "
+                          "implemented yet), got '1'",
+                          path);
+        if (st == SPH_EINPUT && strstr(err->msg, "nbfm:"))
+            st = SPH_OK; /* a bare flag line is fine */
+        io_bodies_free(&b);
+        free(text);
+    }
+    free(path);
+    if (st)
+        return st;
+    k->nbfm = 0;
+    run->moving_objects = run->gate.on;
+    return SPH_OK;
+out:
+    free(path);
+    return st;
+}
+
+static enum sph_status load_particles(struct sph_run *run, const char *name, struct sph_err *err)
+{
+    char *path = sph_path_join(run->dir, name), *text = NULL;
+    size_t len = 0;
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    enum sph_status st = sph_read_file(path, &text, &len, err);
+    struct io_part in = {0};
+    /* columns read as REAL(4) in the single-precision build */
+    unsigned mask = 0;
+#if SPH_SINGLE
+    mask = 0x7c | (SPH_POS_DOUBLE ? 0u : 0x3u);
+#endif
+    if (!st)
+        st = io_part_read(text, len, path, run->par.np, mask, &in, err);
+    free(text);
+    if (!st)
+        st = particles_alloc(&run->p, in.n, err);
+    struct sph_particles *p = &run->p;
+    for (size_t i = 0; !st && i < in.n; i++) {
+        p->x[i] = (sph_pos)in.col[PART_X][i];
+        p->z[i] = (sph_pos)in.col[PART_Z][i];
+        p->u[i] = (sph_real)in.col[PART_U][i];
+        p->w[i] = (sph_real)in.col[PART_W][i];
+        p->rho[i] = (sph_real)in.col[PART_RHO][i];
+        p->m[i] = (sph_real)in.col[PART_M][i];
+        if (!(p->rho[i] > 0))
+            st = sph_fail(err, SPH_EINPUT, "%s:%zu: rho: expected a density > 0, got '%.9g'",
+                          path, i + 1, (double)p->rho[i]);
+        else if (!(p->m[i] > 0))
+            st = sph_fail(err, SPH_EINPUT, "%s:%zu: m: expected a mass > 0, got '%.9g'", path,
+                          i + 1, (double)p->m[i]);
+        /* the pressure column is recomputed from the density */
+        p->te[i] = 0;
+        eos_particle(run, i);
+        p->flag[i] = 1;
+        p->pvol[i] = p->m[i] / p->rho[i];
+    }
+    io_part_free(&in);
+    free(path);
+    return st;
+}
+
+enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *err)
+{
+    snprintf(run->dir, sizeof run->dir, "%s", dir);
+    char *path = sph_path_join(dir, "INDAT"), *text = NULL;
+    size_t len = 0;
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    struct sph_indat d;
+    int lines[IO_INDAT_NFIELDS];
+    enum sph_status st = sph_read_file(path, &text, &len, err);
+    if (!st)
+        st = io_indat_read_lines(text, len, path, &d, lines, err);
+    free(text);
+    if (!st) {
+        struct indat_ctx x = {path, lines};
+        st = check_indat(&x, &d, err);
+    }
+    free(path);
+    if (st)
+        return st;
+    take_indat(run, &d);
+    params_derive(run);
+    run->time = 0;
+    run->dt = run->par.dt_initial;
+    run->ddt_p = run->ddt_c = run->dt;
+
+    /* restart: RESTART says where the last run stopped */
+    char partname[32] = "IPART";
+    if (run->par.restart >= 1) {
+        path = sph_path_join(dir, "RESTART");
+        if (!path)
+            return sph_fail(err, SPH_EFAIL, "out of memory");
+        struct sph_restart r;
+        st = sph_read_file(path, &text, &len, err);
+        if (st)
+            sph_err_prefix(err, "i_restartRun = %d needs the RESTART file of the earlier run",
+                           run->par.restart);
+        if (!st) {
+            st = io_restart_read(text, len, path, &r, err);
+            free(text);
+        }
+        free(path);
+        if (st)
+            return st;
+        run->time = (sph_real)r.time;
+        run->dt = (sph_real)r.dt;
+        run->ddt_p = run->ddt_c = run->dt;
+        if (r.itime > 0) {
+            run->itime = r.itime;
+            run->ngrab = r.ngrab;
+            snprintf(partname, sizeof partname, "PART_%04d", r.ngrab);
+        }
+    }
+    if ((st = load_particles(run, partname, err)) || (st = load_objects(run, err)))
+        return st;
+    return cells_init(run, err);
+}
+
+void run_free(struct sph_run *run)
+{
+    particles_free(&run->p);
+    cells_free(&run->cells);
+}

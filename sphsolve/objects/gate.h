@@ -1,0 +1,11 @@
+/* A moving gate (file `gate`, SOLVER_SPEC.md §9.1): from t_start on, its
+ * particles move with the gate velocity, vertically no higher than the top
+ * of the initial grid. It moves after each step, with the new dt. */
+#ifndef SPH_GATE_H
+#define SPH_GATE_H
+
+#include "../run.h"
+
+void gate_move(struct sph_run *run);
+
+#endif

@@ -1,0 +1,203 @@
+#include "output.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "energy.h"
+#include "fileio.h"
+#include "io_dt.h"
+#include "io_energy.h"
+#include "io_objects.h"
+#include "io_part.h"
+#include "io_restart.h"
+
+static void remember(struct sph_run *run, const char *name)
+{
+    for (size_t i = 0; i < run->nwritten; i++)
+        if (!strcmp(run->written[i], name))
+            return;
+    if (run->nwritten == run->written_cap) {
+        size_t cap = run->written_cap ? 2 * run->written_cap : 16;
+        char **w = realloc(run->written, cap * sizeof *w);
+        if (!w)
+            return;
+        run->written = w;
+        run->written_cap = cap;
+    }
+    char *s = strdup(name);
+    if (s)
+        run->written[run->nwritten++] = s;
+}
+
+/* Appends text to DIR/name in one write: a line is either there or not. */
+static enum sph_status append_text(struct sph_run *run, const char *name, const struct strbuf *sb,
+                                   int truncate, struct sph_err *err)
+{
+    char *path = sph_path_join(run->dir, name);
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    int fd = open(path, O_WRONLY | O_CREAT | (truncate ? O_TRUNC : O_APPEND), 0666);
+    enum sph_status st = SPH_OK;
+    if (fd < 0) {
+        st = sph_fail(err, SPH_EFAIL, "%s: cannot open: %s", path, strerror(errno));
+    } else {
+        size_t off = 0;
+        while (off < sb->len) {
+            ssize_t w = write(fd, sb->data + off, sb->len - off);
+            if (w < 0 && errno == EINTR)
+                continue;
+            if (w <= 0) {
+                st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+                break;
+            }
+            off += (size_t)w;
+        }
+        if (close(fd) != 0 && !st)
+            st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+    }
+    if (!st)
+        remember(run, name);
+    free(path);
+    return st;
+}
+
+static enum sph_status write_whole(struct sph_run *run, const char *name, const struct strbuf *sb,
+                                   struct sph_err *err)
+{
+    if (sb->oom)
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
+    char *path = sph_path_join(run->dir, name);
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    enum sph_status st = sph_write_file_atomic(path, sb->data ? sb->data : "", sb->len, err);
+    free(path);
+    if (!st)
+        remember(run, name);
+    return st;
+}
+
+enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *err)
+{
+    struct strbuf sb;
+    sb_init(&sb);
+    enum sph_status st = SPH_OK;
+    if (!append_dt) {
+        io_dt_header(&sb);
+        st = append_text(run, "DT", &sb, 1, err);
+    }
+    sb_clear(&sb);
+    /* ENERGY starts afresh, also on a restart (as the legacy does) */
+    if (!st)
+        st = append_text(run, "ENERGY", &sb, 1, err);
+    sb_free(&sb);
+    return st;
+}
+
+enum sph_status output_particles(struct sph_run *run, const char *name, const sph_pos *x,
+                                 const sph_pos *z, const sph_real *u, const sph_real *w,
+                                 const sph_real *rho, const sph_real *p, struct sph_err *err)
+{
+    const struct sph_particles *pp = &run->p;
+    struct io_col cols[IO_PART_NCOL];
+#if SPH_SINGLE && !SPH_POS_DOUBLE
+    cols[PART_X] = (struct io_col){.f = x};
+    cols[PART_Z] = (struct io_col){.f = z};
+#else
+    cols[PART_X] = (struct io_col){.d = x};
+    cols[PART_Z] = (struct io_col){.d = z};
+#endif
+#if SPH_SINGLE
+    cols[PART_U] = (struct io_col){.f = u};
+    cols[PART_W] = (struct io_col){.f = w};
+    cols[PART_RHO] = (struct io_col){.f = rho};
+    cols[PART_P] = (struct io_col){.f = p};
+    cols[PART_M] = (struct io_col){.f = pp->m};
+#else
+    cols[PART_U] = (struct io_col){.d = u};
+    cols[PART_W] = (struct io_col){.d = w};
+    cols[PART_RHO] = (struct io_col){.d = rho};
+    cols[PART_P] = (struct io_col){.d = p};
+    cols[PART_M] = (struct io_col){.d = pp->m};
+#endif
+    struct strbuf sb;
+    sb_init(&sb);
+    io_part_write(&sb, pp->n, cols);
+    enum sph_status st = write_whole(run, name, &sb, err);
+    sb_free(&sb);
+    return st;
+}
+
+/* poute: the particle file, one DT line, Floating_Bodies.RESTART */
+static enum sph_status poute(struct sph_run *run, const char *name, struct sph_err *err)
+{
+    const struct sph_particles *p = &run->p;
+    enum sph_status st = output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, err);
+    if (st)
+        return st;
+    struct strbuf sb;
+    sb_init(&sb);
+    struct sph_dt_row row = {(float)run->time, (float)run->dtinfo.dt1, (float)run->dtinfo.dt2,
+                             (float)run->dtinfo.dt_new};
+    io_dt_row(&sb, &row);
+    st = append_text(run, "DT", &sb, 0, err);
+    if (!st) {
+        sb_clear(&sb);
+        struct sph_bodies_file b = {.flag = run->par.nbfm > 0, .nbfm = run->par.nbfm};
+        io_bodies_write(&sb, &b);
+        st = write_whole(run, "Floating_Bodies.RESTART", &sb, err);
+    }
+    sb_free(&sb);
+    return st;
+}
+
+enum sph_status output_part(struct sph_run *run, struct sph_err *err)
+{
+    char name[32];
+    snprintf(name, sizeof name, "PART_%04d", run->ngrab);
+    enum sph_status st = poute(run, name, err);
+    if (st)
+        return st;
+    struct strbuf sb;
+    sb_init(&sb);
+    struct sph_restart r = {(int)run->itime, run->time, run->ngrab, run->dt};
+    io_restart_write(&sb, &r);
+    st = write_whole(run, "RESTART", &sb, err);
+    sb_free(&sb);
+    return st;
+}
+
+enum sph_status output_detpart(struct sph_run *run, struct sph_err *err)
+{
+    char name[32];
+    snprintf(name, sizeof name, "DETPART_%04d", run->ngrabdet);
+    return poute(run, name, err);
+}
+
+enum sph_status output_epart(struct sph_run *run, struct sph_err *err)
+{
+    return poute(run, "EPART", err);
+}
+
+enum sph_status output_energy(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_energy_row row;
+    energy_compute(run, &row);
+    struct strbuf sb;
+    sb_init(&sb);
+    io_energy_row(&sb, &row);
+    enum sph_status st = append_text(run, "ENERGY", &sb, 0, err);
+    sb_free(&sb);
+    return st;
+}
+
+void output_close(struct sph_run *run)
+{
+    for (size_t i = 0; i < run->nwritten; i++)
+        free(run->written[i]);
+    free(run->written);
+    run->written = NULL;
+    run->nwritten = run->written_cap = 0;
+}

@@ -1,0 +1,22 @@
+/* The legacy output files, in their formats and cadence
+ * (SOLVER_SPEC.md §2.1, §8): PART_nnnn, DETPART_nnnn and EPART (each also
+ * appends a DT line and rewrites Floating_Bodies.RESTART), RESTART after
+ * each PART, ENERGY records. Particle files are written whole under a
+ * temporary name and renamed; DT and ENERGY grow by whole lines. */
+#ifndef SPH_OUTPUT_H
+#define SPH_OUTPUT_H
+
+#include "run.h"
+
+enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *err);
+enum sph_status output_part(struct sph_run *run, struct sph_err *err);
+enum sph_status output_detpart(struct sph_run *run, struct sph_err *err);
+enum sph_status output_epart(struct sph_run *run, struct sph_err *err);
+enum sph_status output_energy(struct sph_run *run, struct sph_err *err);
+/* Writes particle state (as given) to DIR/name. */
+enum sph_status output_particles(struct sph_run *run, const char *name, const sph_pos *x,
+                                 const sph_pos *z, const sph_real *u, const sph_real *w,
+                                 const sph_real *rho, const sph_real *p, struct sph_err *err);
+void output_close(struct sph_run *run);
+
+#endif

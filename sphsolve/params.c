@@ -1,0 +1,23 @@
+#include <math.h>
+
+#include "kernel/kernel.h"
+#include "load.h"
+
+void params_derive(struct sph_run *run)
+{
+    struct sph_params *k = &run->par;
+    k->g = R(9.81);
+    k->grx = R(0.0);
+    k->grz = -k->g;
+    const sph_real pi = (sph_real)(4.0 * atan(1.0));
+    k->cs0 = SPH_OPT(run, eos) == EOS_TAIT ? r_sqrt(k->gamma * k->B / k->rho0) : R(0.0);
+    k->i_gamma = (int)lround((double)k->gamma);
+    k->vnorm_mass = k->lattice == 1 ? R(1.0) : k->lattice == 2 ? R(0.5) : R(0.0);
+    k->nstart = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? k->nb + 1 : 1;
+    k->two_h = R(2.0) * k->h;
+    k->h2 = k->h * k->h;
+    k->fourh2 = R(4.) * k->h2;
+    kernel_init(k, SPH_OPT(run, kernel), pi);
+    sph_real eta = R(0.1) * k->h;
+    k->eta2 = eta * eta;
+}

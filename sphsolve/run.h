@@ -1,0 +1,116 @@
+/* The state of one run: parameters, particles (structure of arrays), cell
+ * lists, clocks and output bookkeeping. Every solver function takes the run
+ * as its first argument; there is no other state. */
+#ifndef SPH_RUN_H
+#define SPH_RUN_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "options.h"
+#include "sph_error.h"
+#include "sph_real.h"
+
+/* Constants of the run, from INDAT and derived from it in the order the
+ * legacy getdata computes them (SOLVER_SPEC.md §1.3). */
+struct sph_params {
+    int np, nb, nbf, nbfm; /* particle ranges: 1..nbf fixed, ..nb moving, ..np fluid */
+    int nstart;            /* first particle integrated: 1 (dynamic) or nb+1 */
+    int lattice;
+    int variable_dt;
+    int restart;
+    int vorticity;
+    sph_real h_swl, B, gamma, coef, eps, rho0, viscos_val, visc_wall;
+    sph_real vlx, vlz, dx0, dz0;
+    sph_real h, dt_initial, tmax, out, trec_ini, dtrec_det, t_sta_det, t_end_det;
+    sph_real cfl;
+    /* derived */
+    sph_real g, grx, grz;
+    sph_real cs0;
+    int i_gamma;
+    sph_real vnorm_mass;
+    sph_real two_h, h2, fourh2, eta2, one_over_h, one_over_2h;
+    /* kernel constants (only those of the chosen kernel are set) */
+    sph_real a2, aa, f1, b1, e1, a24, c1, d1, c2, awen, bwen;
+    sph_real adh;        /* W(0), the self contribution */
+    sph_real od_wdeltap; /* 1/W(dp) of the tensile correction */
+    int tensile;         /* Gaussian and cubic kernels apply it */
+};
+
+/* Particles, 0-based arrays; particle k of the legacy numbering is [k-1]. */
+struct sph_particles {
+    size_t n;
+    sph_pos *x, *z, *xo, *zo;
+    sph_real *u, *w, *uo, *wo;
+    sph_real *rho, *rhoo, *p, *cs, *m, *pvol, *pr;
+    sph_real *te, *teo; /* thermal energy */
+    /* accumulated in the interaction sweep */
+    sph_real *ax, *az, *ar, *ate, *ux, *wx;
+    /* rates used by the integrator */
+    sph_real *udot, *wdot, *rdot, *tedot, *xdot, *zdot, *xcor, *zcor;
+    int *flag; /* 1 inside the domain, 0 removed */
+    /* density-filter scratch */
+    sph_real *sum_wab, *rho_sum;
+    sph_real *mls; /* 6 entries per particle: A11 A12 A13 A22 A23 A33 */
+    sph_real *beta0, *beta1x, *beta1z;
+};
+
+/* Square cells of side 2h; two lists per cell (boundary, fluid), each in
+ * ascending particle order (compressed rows, rebuilt at every refresh). */
+enum { KIND_BOUNDARY = 0, KIND_FLUID = 1 };
+
+struct sph_cells {
+    int ncx, ncz, nct;        /* current grid */
+    int ncz_ini, nct_ini;     /* the grid at start-up */
+    size_t cap;               /* allocated cells */
+    sph_real xmin, zmin, zcontrol;
+    int *start[2];            /* [cell] -> first entry in list; start[c+1] - start[c] = count */
+    int *list[2];             /* 0-based particle indices */
+    int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
+    size_t list_cap[2];
+};
+
+/* Moving gate (file `gate`): particles first..last (1-based). */
+struct sph_gate {
+    int on;
+    int first, last;
+    sph_real vx, vz, t_start;
+};
+
+struct sph_dt_info {
+    sph_real dt1, dt2, dt_new; /* of the last variable-time-step call */
+};
+
+struct sph_run {
+    char dir[4096];
+    struct sph_options opt;
+    struct sph_params par;
+    struct sph_particles p;
+    struct sph_cells cells;
+    struct sph_gate gate;
+
+    /* domain */
+    sph_real xmax_container, xmin_container, zmin_container;
+    sph_real zmax_ini, xtrash, ztrash;
+
+    /* clocks */
+    sph_real time, dt;
+    long itime;
+    int ngrab, ngrabdet;
+    sph_real grab_e, tdetail;
+    int ipoute;
+    sph_real visc_dt;
+    struct sph_dt_info dtinfo;
+    sph_real ddt_p, ddt_c;
+    int nstep_dbc, idbc;
+    int moving_objects; /* any of gate / wavemaker / wedge / bodies */
+    long removed;       /* particles that left the domain */
+
+    /* output */
+    int quiet;
+    FILE *log; /* progress and messages (stdout) */
+    char **written;
+    size_t nwritten, written_cap;
+};
+
+#endif

@@ -1,0 +1,138 @@
+#include "simulation.h"
+
+#include <math.h>
+#include <string.h>
+#include <time.h>
+
+#include "eos/eos.h"
+#include "filter/filter.h"
+#include "integrator/integrator.h"
+#include "output.h"
+
+static double wall_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The first particle whose state is not finite, or whose density is not
+ * positive; -1 when all are sound. */
+static long first_unsound(const struct sph_run *run)
+{
+    const struct sph_particles *p = &run->p;
+    for (size_t i = 0; i < p->n; i++)
+        if (!(p->rho[i] > 0) || !isfinite(p->rho[i]) || !isfinite(p->x[i]) ||
+            !isfinite(p->z[i]) || !isfinite(p->u[i]) || !isfinite(p->w[i]))
+            return (long)i;
+    return -1;
+}
+
+/* Writes the state at the start of the failed step (the integrator keeps
+ * it) as the next PART file, so the run can be inspected. */
+static void save_last_good(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_particles *p = &run->p;
+    const size_t first = (size_t)run->par.nstart - 1;
+    for (size_t i = first; i < p->n; i++) {
+        p->x[i] = p->xo[i];
+        p->z[i] = p->zo[i];
+        p->u[i] = p->uo[i];
+        p->w[i] = p->wo[i];
+        p->rho[i] = p->rhoo[i];
+        eos_particle(run, i);
+    }
+    run->ngrab++;
+    char name[32];
+    snprintf(name, sizeof name, "PART_%04d", run->ngrab);
+    struct sph_err e2;
+    if (output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, &e2) == SPH_OK) {
+        size_t n = strlen(err->msg);
+        snprintf(err->msg + n, sizeof err->msg - n,
+                 "; the state before this step (t = %.9g s) is in %s", (double)run->time, name);
+    }
+}
+
+static void progress(struct sph_run *run, const char *what, double t0)
+{
+    if (run->quiet)
+        return;
+    double wall = wall_seconds() - t0;
+    fprintf(run->log, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what,
+            (double)run->time, run->itime, (double)run->dt, wall);
+    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
+        double frac = (double)run->time / (double)run->par.tmax;
+        if (frac > 0 && frac < 1)
+            fprintf(run->log, "  ETA %.0f s", wall * (1 - frac) / frac);
+    }
+    fputc('\n', run->log);
+    fflush(run->log);
+}
+
+enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
+{
+    const struct sph_params *k = &run->par;
+    const double t0 = wall_seconds();
+    enum sph_status st = output_open(run, k->restart == 1 || k->restart == 3, err);
+    if (!st)
+        st = output_energy(run, err);
+    if (st)
+        return st;
+    run->tdetail = 0;
+    run->ngrabdet = 0;
+    run->grab_e = 0;
+    while (run->time < k->tmax) {
+        run->visc_dt = 0;
+        run->ipoute = ((run->time - k->trec_ini) - k->out * (sph_real)run->ngrab) >= k->out;
+        if ((st = integrator_step(run, err)))
+            return st;
+        long bad = first_unsound(run);
+        if (bad >= 0 || !(run->dt >= R(1e-12))) {
+            if (bad >= 0)
+                st = sph_fail(err, SPH_EFAIL,
+                              "the run blew up in step %ld at t = %.9g s: particle %ld has "
+                              "rho = %.9g, x = %.9g, z = %.9g, u = %.9g, w = %.9g",
+                              run->itime + 1, (double)run->time, bad + 1,
+                              (double)run->p.rho[bad], (double)run->p.x[bad],
+                              (double)run->p.z[bad], (double)run->p.u[bad], (double)run->p.w[bad]);
+            else
+                st = sph_fail(err, SPH_EFAIL,
+                              "the run blew up in step %ld at t = %.9g s: the time step fell "
+                              "to %.3g s",
+                              run->itime + 1, (double)run->time, (double)run->dt);
+            save_last_good(run, err);
+            return st;
+        }
+        run->itime++;
+        run->time = run->time + run->dt;
+        if (run->ipoute) {
+            run->ngrab++;
+            if ((st = output_part(run, err)))
+                return st;
+            char name[32];
+            snprintf(name, sizeof name, "PART_%04d", run->ngrab);
+            progress(run, name, t0);
+        }
+        if (SPH_OPT(run, density_filter) > 0 && run->itime % SPH_OPT(run, filter_period) == 0)
+            filter_apply(run);
+        if (run->grab_e > k->out || run->time == k->trec_ini) {
+            if ((st = output_energy(run, err)))
+                return st;
+            run->grab_e = 0;
+        } else {
+            run->grab_e = run->grab_e + run->dt;
+        }
+        run->tdetail = run->tdetail + run->dt;
+        if (run->time >= k->t_sta_det && run->time <= k->t_end_det &&
+            run->tdetail >= k->dtrec_det) {
+            run->tdetail = 0;
+            run->ngrabdet++;
+            if ((st = output_detpart(run, err)))
+                return st;
+        }
+    }
+    if ((st = output_epart(run, err)))
+        return st;
+    progress(run, "EPART", t0);
+    return SPH_OK;
+}

@@ -1,0 +1,54 @@
+/* Scalar types of the solver.
+ *
+ * sph_real carries every physical quantity; sph_pos carries positions (the
+ * legacy kind_XZ). The default build is double throughout. SPH_SINGLE=1
+ * makes sph_real float, and SPH_POS_DOUBLE=1 then keeps positions in double,
+ * as the legacy does for cases generated with double XYZ precision.
+ *
+ * R(x) spells a literal in the precision of sph_real: R(0.5) is 0.5f in the
+ * single build, so constants round once, as the legacy's float literals do. */
+#ifndef SPH_REAL_H
+#define SPH_REAL_H
+
+#include <math.h>
+
+#ifndef SPH_SINGLE
+#define SPH_SINGLE 0
+#endif
+#ifndef SPH_POS_DOUBLE
+#define SPH_POS_DOUBLE 0
+#endif
+
+#if SPH_SINGLE
+typedef float sph_real;
+#define R(x) x##f
+#define SPH_REAL_NAME "single"
+#define r_sqrt sqrtf
+#define r_exp expf
+#define r_pow powf
+#define r_fabs fabsf
+#define r_cos cosf
+#define r_sin sinf
+#if SPH_POS_DOUBLE
+typedef double sph_pos;
+#else
+typedef float sph_pos;
+#endif
+#else
+typedef double sph_real;
+typedef double sph_pos;
+#define R(x) x
+#define SPH_REAL_NAME "double"
+#define r_sqrt sqrt
+#define r_exp exp
+#define r_pow pow
+#define r_fabs fabs
+#define r_cos cos
+#define r_sin sin
+#endif
+
+/* max/min with the legacy's tie behaviour: the first argument wins ties */
+static inline sph_real r_max(sph_real a, sph_real b) { return a >= b ? a : b; }
+static inline sph_real r_min(sph_real a, sph_real b) { return a <= b ? a : b; }
+
+#endif

@@ -1,0 +1,33 @@
+#include "timestep.h"
+
+sph_real timestep_variable(struct sph_run *run)
+{
+    const struct sph_particles *p = &run->p;
+    const struct sph_params *k = &run->par;
+    sph_real fa_max = -1000, cs_max = -1000;
+    long i_fa = -1;
+    size_t first = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? (size_t)k->nstart - 1
+                                                                 : (size_t)k->nb;
+    for (size_t i = first; i < p->n; i++) {
+        sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]);
+        if (fa >= fa_max) { /* ties go to the last particle */
+            i_fa = (long)i;
+            fa_max = fa;
+        }
+        if (p->cs[i] >= cs_max)
+            cs_max = p->cs[i];
+    }
+    sph_real fa_sqrt;
+    if (i_fa >= 0) {
+        sph_real ax = p->ax[i_fa] + k->grx, az = p->az[i_fa] + k->grz;
+        fa_sqrt = r_pow(ax * ax + az * az, R(0.25));
+    } else {
+        fa_sqrt = r_pow(k->grx * k->grx + k->grz * k->grz, R(0.25));
+    }
+    sph_real dt1 = r_sqrt(k->h) / fa_sqrt;
+    sph_real dt2 = cs_max > R(0.0) ? k->h / (cs_max + k->h * run->visc_dt) : dt1;
+    run->dtinfo.dt1 = dt1;
+    run->dtinfo.dt2 = dt2;
+    run->dtinfo.dt_new = k->cfl * r_min(dt1, dt2);
+    return run->dtinfo.dt_new;
+}
