@@ -43,6 +43,14 @@ sph_test_program(test_ld_reader LABEL unit LIBS sphformats)
 sph_test_program(test_formats_roundtrip LABEL format LIBS sphformats)
 sph_test_program(test_formats_legacy LABEL format LIBS sphformats)
 
+# ---- solver units
+sph_test_program(test_kernels LABEL unit LIBS sphsolver)
+sph_test_program(test_neighbours LABEL unit LIBS sphsolver)
+sph_test_program(test_pair_hand LABEL unit LIBS sphsolver)
+
+add_executable(check_hydrostatic check_hydrostatic.c)
+target_link_libraries(check_hydrostatic PRIVATE sphformats m)
+
 # ---- the case model and the options header
 sph_test_program(test_case_parse LABEL gen LIBS sphgenlib ARGS ${SPH_CASES})
 sph_test_program(test_options_header LABEL gen LIBS sphgenlib ARGS ${SPH_CASES})
@@ -121,6 +129,26 @@ foreach(c "Case3;15;beach geometry" "Case4;15;beach geometry" "Case6;14;beach ge
   sph_test(gen_unsupported_${name} LABEL errors
            COMMAND bash ${SCRIPTS}/gen_refuse.sh $<TARGET_FILE:sphgen>
                    ${SPH_CASES}/${name}/${name}.txt ${line} "${what} is not supported yet")
+endforeach()
+# ---- sphsolve: physics against analytic results and the legacy runs
+sph_test(hydrostatic_tank LABEL agreement
+         COMMAND bash ${SCRIPTS}/hydrostatic.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:check_hydrostatic> ${CMAKE_CURRENT_SOURCE_DIR}/data/hydrostatic_tank.txt 0.4)
+# early windows of the demo dam breaks, with the issue's tolerances
+sph_test(agreement_Case1 LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
+                 --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
+                 --dt-new 0.03:0.305)
+sph_test(agreement_Case2 LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
+                 --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
+          bc_repulsive symplectic kernel4 zero_density blowup)
+  sph_test(solve_error_${e} LABEL errors
+           COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                   ${SPH_CASES}/Case1/Case1.txt ${e})
 endforeach()
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
          ${SPH_CASES}/Case1/Case1.txt)

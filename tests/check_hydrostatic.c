@@ -1,0 +1,81 @@
+/* check_hydrostatic DIR H: still water in a box with dynamic boundaries,
+ * after the run: the fluid has stayed at rest (speeds and displacements
+ * small against sqrt(g H) and dx) and the pressure near the bottom is
+ * rho0 g (H - z) within 5 % (validation/README.md, hydrostatic tank). */
+#include "check.h"
+#include "fileio.h"
+#include "io_indat.h"
+#include "io_part.h"
+
+static struct io_part read_part(const char *dir, const char *name, long np)
+{
+    struct io_part p = {0};
+    char *path = sph_path_join(dir, name), *text;
+    size_t len;
+    struct sph_err err;
+    if (sph_read_file(path, &text, &len, &err) || io_part_read(text, len, path, np, 0, &p, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        exit(1);
+    }
+    free(text);
+    free(path);
+    return p;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 3) {
+        fprintf(stderr, "usage: check_hydrostatic DIR H\n");
+        return 2;
+    }
+    const char *dir = argv[1];
+    const double H = atof(argv[2]), g = 9.81;
+    char *path = sph_path_join(dir, "INDAT"), *text;
+    size_t len;
+    struct sph_err err;
+    struct sph_indat d;
+    if (sph_read_file(path, &text, &len, &err) || io_indat_read(text, len, path, &d, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        return 1;
+    }
+    free(text);
+    free(path);
+    struct io_part a = read_part(dir, "IPART", d.np), b = read_part(dir, "EPART", d.np);
+    double vmax = 0, dmax = 0, psum = 0, zsum = 0, v2 = 0, d2 = 0;
+    int nbottom = 0, nf = 0;
+    for (size_t i = (size_t)d.nb; i < b.n; i++) {
+        double u = b.col[PART_U][i], w = b.col[PART_W][i];
+        double v = sqrt(u * u + w * w);
+        double dx_ = b.col[PART_X][i] - a.col[PART_X][i], dz_ = b.col[PART_Z][i] - a.col[PART_Z][i];
+        double disp = sqrt(dx_ * dx_ + dz_ * dz_) / d.dx;
+        v2 += v * v;
+        d2 += disp * disp;
+        nf++;
+        if (v > vmax)
+            vmax = v;
+        if (disp > dmax)
+            dmax = disp;
+        if (b.col[PART_Z][i] < 2 * d.dz) {
+            psum += b.col[PART_P][i];
+            zsum += b.col[PART_Z][i];
+            nbottom++;
+        }
+    }
+    const double c = sqrt(g * H);
+    CHECK(nbottom > 10);
+    double zb = zsum / nbottom, pb = psum / nbottom, pwant = d.rho0 * g * (H - zb);
+    const double vrms = sqrt(v2 / nf), drms = sqrt(d2 / nf);
+    printf("speed: max %.4g m/s (%.3g sqrt(gH)), rms %.3g sqrt(gH); displacement: max %.3g dx, "
+           "rms %.3g dx\n",
+           vmax, vmax / c, vrms / c, dmax, drms);
+    printf("bottom layer (%d particles, mean z = %.4g m): p = %.1f Pa, rho0 g (H - z) = %.1f Pa, "
+           "ratio %.4f\n",
+           nbottom, zb, pb, pwant, pb / pwant);
+    CHECK(vmax < 0.05 * c);
+    CHECK(vrms < 0.01 * c);
+    CHECK(drms < 0.5);
+    CHECK_NEAR(pb / pwant, 1.0, 0.05);
+    io_part_free(&a);
+    io_part_free(&b);
+    return check_summary("check_hydrostatic");
+}

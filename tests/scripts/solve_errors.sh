@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# solve_errors.sh SPHGEN SPHSOLVE CASEFILE NAME
+# Bad input to sphsolve (exit 2, naming file, line and field) and runs that
+# blow up (exit 1, naming step, time and particle, last good state saved).
+set -u
+sphgen=$1 sphsolve=$2 input=$3 name=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+(cd "$work" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
+want=2 regex=
+# set_line FILE N TEXT
+set_line() { awk -v n="$2" -v t="$3" 'NR == n { print t; next } { print }' "$work/$1" > "$work/.x" && mv "$work/.x" "$work/$1"; }
+case $name in
+missing_ipart)   rm "$work/IPART"; regex="/IPART: cannot open: No such file or directory" ;;
+missing_indat)   rm "$work/INDAT"; regex="/INDAT: cannot open: No such file or directory" ;;
+truncated_ipart) # cut inside the pressure field of row 1770 (rows are 113 bytes)
+                 head -c 199990 "$work/IPART" > "$work/.x" && mv "$work/.x" "$work/IPART"
+                 regex="/IPART:1770: p: expected a finite real number, got '0\\.[0-9]+E'" ;;
+short_ipart)     head -n 5000 "$work/IPART" > "$work/.x" && mv "$work/.x" "$work/IPART"
+                 regex="/IPART:5001: expected 5123 particle rows, found 5000" ;;
+np_mismatch)     set_line INDAT 26 "        5200"; regex="/IPART:5124: expected 5200 particle rows, found 5123" ;;
+nan_ipart)       set_line IPART 900 "  0.45000000E-01         NaN  0.00000000E+00  0.00000000E+00  0.10096416E+04  0.19472967E+05  0.45433873E+00"
+                 regex="/IPART:900: z: expected a finite real number, got 'NaN'" ;;
+word_indat)      set_line INDAT 25 "   h"; regex="/INDAT:25: h: expected a real number, got 'h'" ;;
+bc_repulsive)    set_line INDAT 5 "           1"; regex="/INDAT:5: iBC: expected 2 \(dynamic boundaries; repulsive boundaries are not implemented yet\), got '1'" ;;
+symplectic)      set_line INDAT 2 "           3"; regex="/INDAT:2: i_algorithm: expected 1 \(predictor-corrector; .*\), got '3'" ;;
+kernel4)         set_line INDAT 1 "           4"; regex="/INDAT:1: i_kernel: expected 1 \(Gaussian\), 2 \(quadratic\), 3 \(cubic spline\) or 5 \(Wendland\), got '4'" ;;
+zero_density)    set_line IPART 2000 "  0.45000000E-01  0.15000000E-01  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.19472967E+05  0.45433873E+00"
+                 regex="/IPART:2000: rho: expected a density > 0, got '0'" ;;
+blowup)          # a fixed time step far beyond the stability limit
+                 set_line INDAT 29 "           0"; set_line INDAT 30 "   0.05"; set_line INDAT 31 "   1.0"
+                 want=1; regex="the run blew up in step [0-9]+ at t = [0-9.e-]+ s: (particle [0-9]+ has rho|the time step)" ;;
+*) echo "unknown case $name"; exit 1 ;;
+esac
+"$sphsolve" -q "$work" > "$work/.out" 2> "$work/.err"
+rc=$?
+echo "sphsolve said: $(cat "$work/.err")"
+fail=0
+[ $rc -eq $want ] || { echo "FAIL: exit status $rc, want $want"; fail=1; }
+grep -qE -- "$regex" "$work/.err" || { echo "FAIL: message does not match /$regex/"; fail=1; }
+if [ "$name" = blowup ]; then
+    saved=$(grep -oE 'PART_[0-9]{4}' "$work/.err" | tail -n 1)
+    [ -n "$saved" ] && [ -s "$work/$saved" ] || { echo "FAIL: the last good state was not written"; fail=1; }
+    [ -n "$saved" ] && [ "$(wc -l < "$work/$saved")" -eq 5123 ] || { echo "FAIL: $saved is not a complete particle file"; fail=1; }
+else
+    ls "$work"/PART_* > /dev/null 2>&1 && { echo "FAIL: a refused run wrote PART files"; fail=1; }
+fi
+[ $fail -eq 0 ] && echo ok
+exit $fail
