@@ -165,6 +165,11 @@ struct strbuf *outset_add(struct outset *set, const char *name)
 enum sph_status outset_commit(struct outset *set, struct sph_err *err)
 {
     struct stat stt;
+    /* a missing last component is created, as a convenience */
+    if (stat(set->dir, &stt) != 0 && mkdir(set->dir, 0777) != 0 && errno != EEXIST)
+        return sph_fail(err, SPH_EINPUT, "%s: output directory does not exist and cannot be "
+                                         "created: %s",
+                        set->dir, strerror(errno));
     if (stat(set->dir, &stt) != 0 || !S_ISDIR(stt.st_mode))
         return sph_fail(err, SPH_EINPUT, "%s: output directory does not exist", set->dir);
     char **tmps = calloc(set->n ? set->n : 1, sizeof *tmps);

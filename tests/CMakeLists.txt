@@ -150,5 +150,7 @@ foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch na
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})
 endforeach()
+sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
+         $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
          ${SPH_CASES}/Case1/Case1.txt)
