@@ -162,14 +162,33 @@ struct strbuf *outset_add(struct outset *set, const char *name)
     return &f->text;
 }
 
+/* mkdir -p */
+static int make_dirs(const char *dir)
+{
+    char *p = strdup(dir);
+    if (!p)
+        return -1;
+    int rc = 0;
+    for (char *s = p + 1; *s && !rc; s++) {
+        if (*s != '/')
+            continue;
+        *s = '\0';
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            rc = -1;
+        *s = '/';
+    }
+    if (!rc && mkdir(p, 0777) != 0 && errno != EEXIST)
+        rc = -1;
+    free(p);
+    return rc;
+}
+
 enum sph_status outset_commit(struct outset *set, struct sph_err *err)
 {
     struct stat stt;
-    /* a missing last component is created, as a convenience */
-    if (stat(set->dir, &stt) != 0 && mkdir(set->dir, 0777) != 0 && errno != EEXIST)
-        return sph_fail(err, SPH_EINPUT, "%s: output directory does not exist and cannot be "
-                                         "created: %s",
-                        set->dir, strerror(errno));
+    if (stat(set->dir, &stt) != 0 && make_dirs(set->dir) != 0)
+        return sph_fail(err, SPH_EINPUT, "%s: output directory cannot be created: %s", set->dir,
+                        strerror(errno));
     if (stat(set->dir, &stt) != 0 || !S_ISDIR(stt.st_mode))
         return sph_fail(err, SPH_EINPUT, "%s: output directory does not exist", set->dir);
     char **tmps = calloc(set->n ? set->n : 1, sizeof *tmps);

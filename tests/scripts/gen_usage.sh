@@ -20,8 +20,12 @@ expect 2 "$sphgen" "$case" "$case"
 expect 2 "$sphgen" "$work/missing.txt"
 grep -q "missing.txt: cannot open" "$work/err" || { echo "FAIL: missing file message"; fail=1; }
 expect 2 "$sphgen" -o
-expect 2 "$sphgen" -o "$work/no/such/dir" "$case"
-grep -q "output directory does not exist" "$work/err" || { echo "FAIL: missing output dir message"; fail=1; }
+# a missing output directory is created; one that cannot be is an error
+expect 0 "$sphgen" -q -o "$work/new/sub/dir" "$case"
+[ -f "$work/new/sub/dir/IPART" ] || { echo "FAIL: -o did not create the directory"; fail=1; }
+touch "$work/afile"
+expect 2 "$sphgen" -q -o "$work/afile/sub" "$case"
+grep -q "output directory cannot be created" "$work/err" || { echo "FAIL: uncreatable output dir message"; fail=1; }
 # standard input and -o DIR write the same files
 mkdir "$work/a" "$work/b"
 (cd "$work/a" && "$sphgen" < "$case" > "$work/a/run.out") || fail=1
