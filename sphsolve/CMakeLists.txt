@@ -1,4 +1,6 @@
-option(SPH_SINGLE "Build the solver in single precision (float)" OFF)
+option(SPH_SINGLE "Build sphsolve in single precision (float)" OFF)
+option(SPH_LEGACY_EXACT "Build sphsolve in the legacy-exact mode (float, the legacy operation order)" OFF)
+option(SPH_POSITIONS_DOUBLE "Legacy-exact mode: positions in double (cases generated with XYZ precision 2)" OFF)
 
 set(SPH_SOLVER_SOURCES
     params.c
@@ -18,16 +20,35 @@ set(SPH_SOLVER_SOURCES
     simulation.c
 )
 
-add_library(sphsolver STATIC ${SPH_SOLVER_SOURCES})
-target_include_directories(sphsolver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sphsolver PUBLIC sphformats sphversion m)
-if(SPH_SINGLE)
-  target_compile_definitions(sphsolver PUBLIC SPH_SINGLE=1)
-endif()
+# One physics source, built as a library per arithmetic mode.
+function(sph_solver_library name)
+  cmake_parse_arguments(S "" "" "DEFINITIONS" ${ARGN})
+  add_library(${name} STATIC ${SPH_SOLVER_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC sphformats sphversion m)
+  target_compile_definitions(${name} PUBLIC ${S_DEFINITIONS})
+endfunction()
 
+set(main_defs "")
+if(SPH_LEGACY_EXACT)
+  list(APPEND main_defs SPH_SINGLE=1 SPH_LEGACY_EXACT=1)
+  if(SPH_POSITIONS_DOUBLE)
+    list(APPEND main_defs SPH_POS_DOUBLE=1)
+  endif()
+elseif(SPH_SINGLE)
+  list(APPEND main_defs SPH_SINGLE=1)
+endif()
+sph_solver_library(sphsolver DEFINITIONS ${main_defs})
 add_executable(sphsolve main.c)
 target_link_libraries(sphsolve PRIVATE sphsolver)
-install(TARGETS sphsolve)
+
+# The legacy-exact solver is always built too: float arithmetic in the
+# legacy's operation order, positions in float (XYZ precision 1, as the
+# demo dam breaks ask). It reproduces the Fortran's files byte for byte.
+sph_solver_library(sphsolver_legacy DEFINITIONS SPH_SINGLE=1 SPH_LEGACY_EXACT=1)
+add_executable(sphsolve-legacy main.c)
+target_link_libraries(sphsolve-legacy PRIVATE sphsolver_legacy)
+install(TARGETS sphsolve sphsolve-legacy)
 
 add_executable(sphcompare sphcompare.c)
 target_link_libraries(sphcompare PRIVATE sphformats sphversion m)

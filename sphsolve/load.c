@@ -311,6 +311,25 @@ static enum sph_status load_particles(struct sph_run *run, const char *name, str
     return st;
 }
 
+/* The case's position precision, from the sph_options.h sphgen wrote next
+ * to INDAT: 2 = double, 1 = single, 0 = unknown. */
+static int case_position_precision(const char *dir)
+{
+    char *path = sph_path_join(dir, "sph_options.h"), *text = NULL;
+    size_t len;
+    struct sph_err err;
+    int prec = 0;
+    if (path && sph_read_file(path, &text, &len, &err) == SPH_OK) {
+        if (strstr(text, "#define SPH_PRECISION_XZ SPH_PRECISION_XZ_DOUBLE"))
+            prec = 2;
+        else if (strstr(text, "#define SPH_PRECISION_XZ SPH_PRECISION_XZ_SINGLE"))
+            prec = 1;
+        free(text);
+    }
+    free(path);
+    return prec;
+}
+
 enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *err)
 {
     snprintf(run->dir, sizeof run->dir, "%s", dir);
@@ -332,6 +351,19 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     if (st)
         return st;
     take_indat(run, &d);
+#if SPH_LEGACY_EXACT
+    /* the legacy solver was built with the case's position precision */
+    int prec = case_position_precision(dir);
+    if (prec && prec != (SPH_POS_DOUBLE ? 2 : 1) && !run->quiet)
+        fprintf(stderr,
+                "sphsolve: warning: the case asks for %s-precision positions but this "
+                "legacy-exact build uses %s; the files will not match the legacy byte for "
+                "byte (build with -DSPH_LEGACY_EXACT=ON%s)\n",
+                prec == 2 ? "double" : "single", SPH_POS_DOUBLE ? "double" : "float",
+                prec == 2 ? " -DSPH_POSITIONS_DOUBLE=ON" : "");
+#else
+    (void)case_position_precision;
+#endif
     params_derive(run);
     run->time = 0;
     run->dt = run->par.dt_initial;

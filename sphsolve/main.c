@@ -20,6 +20,8 @@ static void usage(FILE *fp)
           "\n"
           "options:\n"
           "  -q, --quiet    no progress lines\n"
+          "      --trace    write a PART file after every step (the legacy trick of\n"
+          "                 INDAT out = 1e-5, trec_ini = -1e-5, without editing INDAT)\n"
           "  -h, --help     this text\n"
           "      --version  version and build\n"
           "\n"
@@ -30,18 +32,20 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
     const char *dir = ".";
-    int quiet = 0, ndirs = 0;
+    int quiet = 0, trace = 0, ndirs = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
         } else if (!strcmp(a, "--version")) {
-            printf("sphsolve (sphysics-c) %s (%s), %s precision, generic build\n",
+            printf("sphsolve (sphysics-c) %s (%s), %s arithmetic, options read from INDAT\n",
                    SPH_VERSION_STRING, SPH_GIT_REVISION, SPH_REAL_NAME);
             return 0;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             quiet = 1;
+        } else if (!strcmp(a, "--trace")) {
+            trace = 1;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "sphsolve: unknown option '%s' (try --help)\n", a);
             return 2;
@@ -56,6 +60,7 @@ int main(int argc, char **argv)
     static struct sph_run run;
     run.log = stdout;
     run.quiet = quiet;
+    run.trace = trace;
     struct sph_err err = {{0}};
     enum sph_status st = load_case(&run, dir, &err);
     if (st) {

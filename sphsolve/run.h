@@ -108,6 +108,7 @@ struct sph_run {
 
     /* output */
     int quiet;
+    int trace; /* a PART file after every step */
     FILE *log; /* progress and messages (stdout) */
     char **written;
     size_t nwritten, written_cap;

@@ -83,7 +83,8 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
     run->grab_e = 0;
     while (run->time < k->tmax) {
         run->visc_dt = 0;
-        run->ipoute = ((run->time - k->trec_ini) - k->out * (sph_real)run->ngrab) >= k->out;
+        run->ipoute = run->trace ||
+                      ((run->time - k->trec_ini) - k->out * (sph_real)run->ngrab) >= k->out;
         if ((st = integrator_step(run, err)))
             return st;
         long bad = first_unsound(run);

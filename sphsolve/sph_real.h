@@ -5,6 +5,9 @@
  * makes sph_real float, and SPH_POS_DOUBLE=1 then keeps positions in double,
  * as the legacy does for cases generated with double XYZ precision.
  *
+ * SPH_LEGACY_EXACT=1 is the single build whose operation order must stay the
+ * legacy's (a faster traversal may reorder the default build, never this one).
+ *
  * R(x) spells a literal in the precision of sph_real: R(0.5) is 0.5f in the
  * single build, so constants round once, as the legacy's float literals do. */
 #ifndef SPH_REAL_H
@@ -12,6 +15,12 @@
 
 #include <math.h>
 
+#ifndef SPH_LEGACY_EXACT
+#define SPH_LEGACY_EXACT 0
+#endif
+#if SPH_LEGACY_EXACT && !defined(SPH_SINGLE)
+#define SPH_SINGLE 1
+#endif
 #ifndef SPH_SINGLE
 #define SPH_SINGLE 0
 #endif
@@ -22,7 +31,11 @@
 #if SPH_SINGLE
 typedef float sph_real;
 #define R(x) x##f
+#if SPH_LEGACY_EXACT
+#define SPH_REAL_NAME "single, legacy-exact"
+#else
 #define SPH_REAL_NAME "single"
+#endif
 #define r_sqrt sqrtf
 #define r_exp expf
 #define r_pow powf

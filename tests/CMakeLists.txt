@@ -144,6 +144,19 @@ sph_test(agreement_Case2 LABEL agreement
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
                  --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+# legacy-exact mode: the Fortran's files byte for byte
+sph_test(legacy_exact_Case1 LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 window 0.305 15)
+sph_test(legacy_exact_Case2 LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 window 0.105 10)
+sph_test(legacy_exact_trace LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1-trace trace)
+sph_test(legacy_exact_trace_option LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1-trace traceopt)
 foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
           bc_repulsive symplectic kernel4 zero_density blowup)
   sph_test(solve_error_${e} LABEL errors
