@@ -60,6 +60,14 @@ typedef double sph_pos;
 #define r_sin sin
 #endif
 
+/* functions of the pair loops: always inlined, so that each sweep compiles
+ * into one loop with no calls */
+#if defined(__GNUC__)
+#define SPH_PAIR_FN static inline __attribute__((always_inline))
+#else
+#define SPH_PAIR_FN static inline
+#endif
+
 /* max/min with the legacy's tie behaviour: the first argument wins ties */
 static inline sph_real r_max(sph_real a, sph_real b) { return a >= b ? a : b; }
 static inline sph_real r_min(sph_real a, sph_real b) { return a <= b ? a : b; }

@@ -14,7 +14,7 @@
 #include "../viscosity/viscosity_artificial.h"
 
 /* Monaghan (2000) tensile-instability term R (W/W(dp))^4 */
-static inline sph_real tensile_term(const struct sph_run *run, int i, int j, sph_real wab)
+SPH_PAIR_FN sph_real tensile_term(const struct sph_run *run, int i, int j, sph_real wab)
 {
     const struct sph_particles *p = &run->p;
     sph_real fab = wab * run->par.od_wdeltap;
@@ -25,7 +25,7 @@ static inline sph_real tensile_term(const struct sph_run *run, int i, int j, sph
     return (ra + rb) * fab;
 }
 
-static inline void pair_dynamic(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
+SPH_PAIR_FN void pair_dynamic(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
                                 sph_real rr2, sph_real wab, sph_real frx, sph_real frz)
 {
     struct sph_particles *p = &run->p;

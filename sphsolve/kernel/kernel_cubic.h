@@ -23,7 +23,7 @@ static inline void kernel_cubic_init(struct sph_params *k, sph_real pi)
     k->tensile = 1;
 }
 
-static inline void kernel_cubic(const struct sph_params *k, sph_real rr2, sph_pos drx, sph_pos drz,
+SPH_PAIR_FN void kernel_cubic(const struct sph_params *k, sph_real rr2, sph_pos drx, sph_pos drz,
                                 sph_real *wab, sph_real *frx, sph_real *frz)
 {
     sph_real rad = r_sqrt(rr2);

@@ -7,7 +7,7 @@
 
 #include "../run.h"
 
-static inline sph_real viscosity_artificial(const struct sph_params *k, sph_real dot,
+SPH_PAIR_FN sph_real viscosity_artificial(const struct sph_params *k, sph_real dot,
                                             sph_real rr2, sph_real cbar, sph_real robar)
 {
     if (dot <= R(0.0)) {
