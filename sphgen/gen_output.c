@@ -114,7 +114,7 @@ enum sph_status gen_outputs(const struct gen *g, struct outset *set, struct sph_
         {.d = p->x},   {.d = p->z}, {.f = p->u}, {.f = p->w},
         {.f = p->rho}, {.f = p->p}, {.f = p->m},
     };
-    io_part_write(sb, p->n, cols);
+    io_part_write(sb, p->n, cols, NULL);
 
     ADD("matlabin");
     struct sph_matlabin m = {

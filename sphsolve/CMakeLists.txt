@@ -20,12 +20,17 @@ set(SPH_SOLVER_SOURCES
     simulation.c
 )
 
+find_package(OpenMP COMPONENTS C)
+
 # One physics source, built as a library per arithmetic mode.
 function(sph_solver_library name)
   cmake_parse_arguments(S "" "" "DEFINITIONS" ${ARGN})
   add_library(${name} STATIC ${SPH_SOLVER_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC sphformats sphversion m)
+  if(OpenMP_C_FOUND)
+    target_link_libraries(${name} PUBLIC OpenMP::OpenMP_C)
+  endif()
   target_compile_definitions(${name} PUBLIC ${S_DEFINITIONS})
 endfunction()
 

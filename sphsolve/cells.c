@@ -1,5 +1,7 @@
 #include "cells.h"
 
+#include "particles.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +21,11 @@ static int cell_of_particle(const struct sph_run *run, size_t k)
     long ii = icell + (long)kcell * c->ncx;
     return ii < c->nct ? (int)ii : -1;
 }
+
+#if !SPH_LEGACY_EXACT
+static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last,
+                                  struct sph_err *err);
+#endif
 
 static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
 {
@@ -116,6 +123,11 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
                             run->dir, i + 1);
     }
     enum sph_status st = ensure_cells(c, err);
+#if !SPH_LEGACY_EXACT
+    /* and stored in cell order once */
+    if (!st)
+        st = sort_range(run, 0, (size_t)k->nbf, err);
+#endif
     if (!st)
         st = ensure_list(c, KIND_BOUNDARY, nb, err);
     if (!st)
@@ -146,6 +158,53 @@ static void build_kind(struct sph_cells *c, int kind, size_t i0, size_t i1)
     start[0] = 0;
 }
 
+#if !SPH_LEGACY_EXACT
+/* Reorders slots [first, last) by cell (particles outside the lists last),
+ * keeping their relative order within a cell: a counting sort. */
+static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last,
+                                  struct sph_err *err)
+{
+    struct sph_cells *c = &run->cells;
+    const size_t m = last - first;
+    if (m < 2)
+        return SPH_OK;
+    int *count = calloc((size_t)c->nct + 2, sizeof *count);
+    int *order = calloc(m, sizeof *order);
+    if (!count || !order) {
+        free(count);
+        free(order);
+        return sph_fail(err, SPH_EFAIL, "out of memory while sorting particles");
+    }
+    /* key: the cell, or nct for particles outside the lists */
+    for (size_t s = first; s < last; s++)
+        count[(c->cell_of[s] >= 0 ? c->cell_of[s] : c->nct) + 1]++;
+    for (int k = 0; k <= c->nct; k++)
+        count[k + 1] += count[k];
+    for (size_t s = first; s < last; s++)
+        order[count[c->cell_of[s] >= 0 ? c->cell_of[s] : c->nct]++] = (int)s;
+    particles_permute(&run->p, first, last, order);
+    for (size_t s = first; s < last; s++)
+        c->cell_of[s] = run->p.flag[s] ? cell_of_particle(run, s) : -1;
+    free(count);
+    free(order);
+    return SPH_OK;
+}
+#endif
+
+enum sph_status cells_sort_fluid(struct sph_run *run, struct sph_err *err)
+{
+#if SPH_LEGACY_EXACT
+    (void)run;
+    (void)err;
+    return SPH_OK;
+#else
+    enum sph_status st = sort_range(run, (size_t)run->par.nb, run->p.n, err);
+    if (!st)
+        build_kind(&run->cells, KIND_FLUID, (size_t)run->par.nb, run->p.n);
+    return st;
+#endif
+}
+
 enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
 {
     struct sph_cells *c = &run->cells;
@@ -165,8 +224,8 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
             return sph_fail(err, SPH_EFAIL,
                             "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
                             "cell grid",
-                            run->itime + 1, (double)run->time, i + 1, (double)run->p.x[i],
-                            (double)run->p.z[i]);
+                            run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
+                            (double)run->p.x[i], (double)run->p.z[i]);
     }
     build_kind(c, KIND_FLUID, nb, n);
     /* moving boundaries are binned only when something moves */
@@ -176,8 +235,8 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
             return sph_fail(err, SPH_EFAIL,
                             "step %ld, t = %.9g s: moving boundary particle %zu at (%.9g, %.9g) "
                             "is outside the cell grid",
-                            run->itime + 1, (double)run->time, i + 1, (double)run->p.x[i],
-                            (double)run->p.z[i]);
+                            run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
+                            (double)run->p.x[i], (double)run->p.z[i]);
     }
     build_kind(c, KIND_BOUNDARY, 0, nb);
     return SPH_OK;

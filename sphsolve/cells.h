@@ -10,6 +10,10 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err);
 /* The "N()" block of every integrator stage: remove or wrap particles
  * that left the domain, adjust the grid height, and rebuild the lists. */
 enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err);
+/* The default build stores fluid particles sorted by cell; this restores
+ * that order (call between steps, after a refresh). The legacy-exact build
+ * keeps the case order and this does nothing. */
+enum sph_status cells_sort_fluid(struct sph_run *run, struct sph_err *err);
 void cells_free(struct sph_cells *c);
 
 /* check_limits: particles outside the container are parked at

@@ -6,7 +6,9 @@ static void sums(const struct sph_run *run, size_t i0, size_t i1, sph_real *ek, 
     const struct sph_particles *p = &run->p;
     const sph_real g = run->par.g;
     sph_real k = 0, e = 0, t = 0;
-    for (size_t i = i0; i < i1; i++) {
+    /* in case order, whatever the storage order */
+    for (size_t c = i0; c < i1; c++) {
+        const size_t i = (size_t)p->slot[c];
         k = k + R(0.5) * p->m[i] * (p->u[i] * p->u[i] + p->w[i] * p->w[i]);
         e = (sph_real)(e + g * p->m[i] * p->z[i]);
         t = t + p->te[i] * p->m[i];

@@ -19,7 +19,8 @@ void limits_check(struct sph_run *run)
             if (!run->quiet)
                 fprintf(run->log,
                         "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",
-                        i + 1, (double)run->time, (double)p->x[i], (double)p->z[i]);
+                        (size_t)p->id[i] + 1, (double)run->time, (double)p->x[i],
+                        (double)p->z[i]);
             p->flag[i] = 0;
             ncases++;
             p->x[i] = run->xtrash;

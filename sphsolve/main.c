@@ -7,6 +7,7 @@
 
 #include "load.h"
 #include "output.h"
+#include "parallel.h"
 #include "simulation.h"
 #include "sph_version.h"
 
@@ -20,6 +21,8 @@ static void usage(FILE *fp)
           "\n"
           "options:\n"
           "  -q, --quiet    no progress lines\n"
+          "  -t, --threads N  number of threads (default: OMP_NUM_THREADS, else all\n"
+          "                 cores); results do not depend on it\n"
           "      --trace    write a PART file after every step (the legacy trick of\n"
           "                 INDAT out = 1e-5, trec_ini = -1e-5, without editing INDAT)\n"
           "  -h, --help     this text\n"
@@ -46,6 +49,16 @@ int main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(a, "--trace")) {
             trace = 1;
+        } else if (!strcmp(a, "-t") || !strcmp(a, "--threads")) {
+            char *end = NULL;
+            long t = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : 0;
+            if (i + 1 == argc || *end || t < 1 || t > 4096) {
+                fprintf(stderr, "sphsolve: %s: expected a thread count >= 1, got '%s'\n", a,
+                        i + 1 < argc ? argv[i + 1] : "nothing");
+                return 2;
+            }
+            sph_set_threads((int)t);
+            i++;
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "sphsolve: unknown option '%s' (try --help)\n", a);
             return 2;
@@ -70,10 +83,10 @@ int main(int argc, char **argv)
     }
     if (!quiet)
         printf("sphsolve %s: %s: np = %d (boundary %d, fixed %d), kernel %d, h = %.9g, "
-               "dt = %.9g, tmax = %.9g, out = %.9g, %s precision\n",
+               "dt = %.9g, tmax = %.9g, out = %.9g, %s arithmetic, %d thread(s)\n",
                SPH_VERSION_STRING, dir, run.par.np, run.par.nb, run.par.nbf, run.opt.kernel,
                (double)run.par.h, (double)run.dt, (double)run.par.tmax, (double)run.par.out,
-               SPH_REAL_NAME);
+               SPH_REAL_NAME, sph_threads());
     struct timespec a, b;
     clock_gettime(CLOCK_MONOTONIC, &a);
     st = simulation_run(&run, &err);

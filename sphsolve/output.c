@@ -124,7 +124,7 @@ enum sph_status output_particles(struct sph_run *run, const char *name, const sp
 #endif
     struct strbuf sb;
     sb_init(&sb);
-    io_part_write(&sb, pp->n, cols);
+    io_part_write(&sb, pp->n, cols, pp->slot);
     enum sph_status st = write_whole(run, name, &sb, err);
     sb_free(&sb);
     return st;

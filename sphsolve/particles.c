@@ -21,8 +21,14 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
     REAL_FIELDS(ALLOC)
 #undef ALLOC
     p->flag = calloc(k, sizeof *p->flag);
+    p->id = calloc(k, sizeof *p->id);
+    p->slot = calloc(k, sizeof *p->slot);
+    p->scratch = calloc(k, sizeof *p->scratch);
     p->mls = calloc(6 * k, sizeof *p->mls);
     p->n = n;
+    bad |= !p->id || !p->slot || !p->scratch;
+    for (size_t i = 0; !bad && i < n; i++)
+        p->id[i] = p->slot[i] = (int)i;
     if (bad || !p->flag || !p->mls) {
         particles_free(p);
         return sph_fail(err, SPH_EFAIL, "out of memory for %zu particles", n);
@@ -38,5 +44,55 @@ void particles_free(struct sph_particles *p)
 #undef FREE
     free(p->flag);
     free(p->mls);
+    free(p->id);
+    free(p->slot);
+    free(p->scratch);
     memset(p, 0, sizeof *p);
+}
+
+/* gathers one array through the permutation, via the scratch buffer */
+static void permute_real(sph_real *a, double *tmp, size_t first, size_t m, const int *order)
+{
+    for (size_t s = 0; s < m; s++)
+        tmp[s] = (double)a[order[s]];
+    for (size_t s = 0; s < m; s++)
+        a[first + s] = (sph_real)tmp[s];
+}
+
+static void permute_pos(sph_pos *a, double *tmp, size_t first, size_t m, const int *order)
+{
+    for (size_t s = 0; s < m; s++)
+        tmp[s] = (double)a[order[s]];
+    for (size_t s = 0; s < m; s++)
+        a[first + s] = (sph_pos)tmp[s];
+}
+
+static void permute_int(int *a, double *tmp, size_t first, size_t m, const int *order)
+{
+    for (size_t s = 0; s < m; s++)
+        tmp[s] = (double)a[order[s]];
+    for (size_t s = 0; s < m; s++)
+        a[first + s] = (int)tmp[s];
+}
+
+void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order)
+{
+    const size_t m = last - first;
+    /* the scratch holds m values; order[] names absolute old slots */
+#define PERM_POS(f) permute_pos(p->f, p->scratch, first, m, order);
+#define PERM_REAL(f) permute_real(p->f, p->scratch, first, m, order);
+    POS_FIELDS(PERM_POS)
+    REAL_FIELDS(PERM_REAL)
+#undef PERM_POS
+#undef PERM_REAL
+    permute_int(p->flag, p->scratch, first, m, order);
+    permute_int(p->id, p->scratch, first, m, order);
+    for (int e = 0; e < 6; e++) {
+        for (size_t s = 0; s < m; s++)
+            p->scratch[s] = (double)p->mls[6 * (size_t)order[s] + (size_t)e];
+        for (size_t s = 0; s < m; s++)
+            p->mls[6 * (first + s) + (size_t)e] = (sph_real)p->scratch[s];
+    }
+    for (size_t s = first; s < last; s++)
+        p->slot[p->id[s]] = (int)s;
 }

@@ -6,5 +6,8 @@
 /* Allocates every particle array for n particles, zeroed. */
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err);
 void particles_free(struct sph_particles *p);
+/* Moves the particles of slots [first, last) into the order given by
+ * order[0 .. last-first) (old slots), keeping id/slot consistent. */
+void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order);
 
 #endif

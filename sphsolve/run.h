@@ -49,6 +49,12 @@ struct sph_particles {
     /* rates used by the integrator */
     sph_real *udot, *wdot, *rdot, *tedot, *xdot, *zdot, *xcor, *zcor;
     int *flag; /* 1 inside the domain, 0 removed */
+    /* Storage order: the default build keeps particles sorted by cell (for
+     * memory locality and so that threads write disjoint memory); id[s] is
+     * the 0-based index in the case of the particle stored in slot s, and
+     * slot[k] the slot of particle k. Files are always in case order. */
+    int *id, *slot;
+    double *scratch; /* one value per particle, for reordering */
     /* density-filter scratch */
     sph_real *sum_wab, *rho_sum;
     sph_real *mls; /* 6 entries per particle: A11 A12 A13 A22 A23 A33 */

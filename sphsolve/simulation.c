@@ -6,6 +6,7 @@
 
 #include "eos/eos.h"
 #include "filter/filter.h"
+#include "cells.h"
 #include "integrator/integrator.h"
 #include "output.h"
 
@@ -93,7 +94,7 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
                 st = sph_fail(err, SPH_EFAIL,
                               "the run blew up in step %ld at t = %.9g s: particle %ld has "
                               "rho = %.9g, x = %.9g, z = %.9g, u = %.9g, w = %.9g",
-                              run->itime + 1, (double)run->time, bad + 1,
+                              run->itime + 1, (double)run->time, (long)run->p.id[bad] + 1,
                               (double)run->p.rho[bad], (double)run->p.x[bad],
                               (double)run->p.z[bad], (double)run->p.u[bad], (double)run->p.w[bad]);
             else
@@ -106,6 +107,9 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
         }
         run->itime++;
         run->time = run->time + run->dt;
+        /* keep the storage in cell order; it does not change the physics */
+        if (run->itime % 10 == 0 && (st = cells_sort_fluid(run, err)))
+            return st;
         if (run->ipoute) {
             run->ngrab++;
             if ((st = output_part(run, err)))

@@ -1,25 +1,46 @@
-/* The pair sweep over the cell grid, in the legacy order (SOLVER_SPEC.md
- * §4.2): first from cells with boundary particles, then from cells with
- * fluid particles; for each origin cell its East, North, North-West and
- * North-East neighbours, then every cell with itself. It visits every
- * boundary-fluid and fluid-fluid pair closer than 2h exactly once, always
- * with i in the origin cell, and never a boundary-boundary pair.
+/* The pair sweep over the cell grid (SOLVER_SPEC.md §4.2): first from
+ * cells with boundary particles, then from cells with fluid particles; for
+ * each origin cell its East, North, North-West and North-East neighbours,
+ * then every cell with itself. It visits every boundary-fluid and
+ * fluid-fluid pair closer than 2h exactly once, with i in the origin cell,
+ * and never a boundary-boundary pair.
  *
- * The summation order of every accumulator follows from this order, which
- * is why it is kept. Include this file after defining
- *   SWEEP_NAME   the function to define: void SWEEP_NAME(struct sph_run *, void *)
+ * Two orders of the same visits:
+ *  - legacy-exact builds run the rows one after the other, as the legacy
+ *    does, so every sum is accumulated in the legacy's order;
+ *  - the default build runs the even rows, then the odd rows, each set in
+ *    parallel (OpenMP). A row writes only into itself and the row above, so
+ *    rows of one parity never share a particle, and every particle receives
+ *    its contributions in an order that does not depend on the number of
+ *    threads: results are identical bit for bit for any thread count.
+ *
+ * Include this file after defining
+ *   SWEEP_NAME   the function to define: void SWEEP_NAME(struct sph_run *, void *ctx)
  *   SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2)   the pair body (0-based i, j)
+ * and optionally
+ *   SWEEP_I_BEGIN(run, ctx, i) / SWEEP_I_END(run, ctx, i): bracket all pairs of
+ *     one i in a row, so a body can keep i's sums in registers;
+ *   SWEEP_CTX_TYPE, SWEEP_CTX_INIT(run, c), SWEEP_CTX_MERGE(run, ctx, c): a
+ *     per-thread context (e.g. a running maximum), created per thread and
+ *     merged into ctx; without them every thread gets ctx itself.
  * It is included once per pair body (force sweep per kernel, filters). */
 
 #include "run.h"
 
-static void SWEEP_NAME(struct sph_run *run, void *ctx)
-{
-    const struct sph_cells *c = &run->cells;
-    const sph_pos *x = run->p.x, *z = run->p.z;
-    const sph_real fourh2 = run->par.fourh2;
-    const int ncx = c->ncx, ncz = c->ncz, nct = c->nct;
-    (void)ctx;
+#ifndef SWEEP_I_BEGIN
+#define SWEEP_I_BEGIN(run, ctx, i) ((void)0)
+#define SWEEP_I_END(run, ctx, i) ((void)0)
+#define SWEEP_I_DEFAULT_HOOKS
+#endif
+#ifndef SWEEP_CTX_TYPE
+#define SWEEP_CTX_TYPE void
+#define SWEEP_CTX_DEFAULT
+#endif
+
+#define SWEEP_CAT2(a, b) a##b
+#define SWEEP_CAT(a, b) SWEEP_CAT2(a, b)
+#define SWEEP_ROW SWEEP_CAT(SWEEP_NAME, _row)
+#define SWEEP_SELF SWEEP_CAT(SWEEP_NAME, _self)
 
 /* all pairs between the kind-k1 list of cell a and the kind-k2 list of cell b */
 #define SWEEP_CELLS(a, b, k1, k2)                                                                 \
@@ -29,13 +50,16 @@ static void SWEEP_NAME(struct sph_run *run, void *ctx)
         const int nb_ = c->start[k2][(b) + 1] - c->start[k2][b];                                  \
         for (int ii_ = 0; ii_ < na_; ii_++) {                                                     \
             const int i = la_[ii_];                                                               \
+            const sph_pos xi_ = x[i], zi_ = z[i];                                                 \
+            SWEEP_I_BEGIN(run, ctx, i);                                                           \
             for (int jj_ = 0; jj_ < nb_; jj_++) {                                                 \
                 const int j = lb_[jj_];                                                           \
-                const sph_pos drx = x[i] - x[j], drz = z[i] - z[j];                               \
+                const sph_pos drx = xi_ - x[j], drz = zi_ - z[j];                                 \
                 const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                           \
                 if (rr2 < fourh2 && rr2 > R(1.e-18))                                              \
                     SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);                                    \
             }                                                                                     \
+            SWEEP_I_END(run, ctx, i);                                                             \
         }                                                                                         \
     } while (0)
 
@@ -48,47 +72,113 @@ static void SWEEP_NAME(struct sph_run *run, void *ctx)
                 SWEEP_CELLS(a, b, k1, k2_);                                                       \
     } while (0)
 
-    for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
-        const int *st = c->start[k1];
-        for (int lz = 0; lz < ncz; lz++) {
-            for (int lx = 0; lx < ncx; lx++) {
-                const int j1 = lx + lz * ncx;
-                if (st[j1 + 1] == st[j1])
-                    continue;
-                if (lx + 1 < ncx)
-                    SWEEP_NEIGHBOUR(j1, j1 + 1, k1); /* East */
-                if (lz + 1 < ncz) {
-                    SWEEP_NEIGHBOUR(j1, j1 + ncx, k1); /* North */
-                    if (lx > 0)
-                        SWEEP_NEIGHBOUR(j1, j1 + ncx - 1, k1); /* North-West */
-                    if (lx + 1 < ncx)
-                        SWEEP_NEIGHBOUR(j1, j1 + ncx + 1, k1); /* North-East */
-                }
-            }
-        }
-        /* each cell with itself: boundary-fluid from the boundary pass,
-         * fluid-fluid once (j after i in the list) */
-        for (int j1 = 0; j1 < nct; j1++) {
-            const int na = st[j1 + 1] - st[j1];
-            if (na == 0)
-                continue;
-            const int *la = c->list[k1] + st[j1];
-            if (k1 == KIND_BOUNDARY) {
-                SWEEP_CELLS(j1, j1, KIND_BOUNDARY, KIND_FLUID);
-            } else {
-                for (int ii = 0; ii < na; ii++) {
-                    const int i = la[ii];
-                    for (int jj = ii + 1; jj < na; jj++) {
-                        const int j = la[jj];
-                        const sph_pos drx = x[i] - x[j], drz = z[i] - z[j];
-                        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
-                        if (rr2 < fourh2 && rr2 > R(1.e-18))
-                            SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);
-                    }
-                }
-            }
+/* the neighbour pairs of the kind-k1 origin cells of row lz */
+static void SWEEP_ROW(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int lz)
+{
+    const struct sph_cells *c = &run->cells;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    const sph_real fourh2 = run->par.fourh2;
+    const int ncx = c->ncx, ncz = c->ncz;
+    const int *st = c->start[k1];
+    (void)ctx;
+    for (int lx = 0; lx < ncx; lx++) {
+        const int j1 = lx + lz * ncx;
+        if (st[j1 + 1] == st[j1])
+            continue;
+        if (lx + 1 < ncx)
+            SWEEP_NEIGHBOUR(j1, j1 + 1, k1); /* East */
+        if (lz + 1 < ncz) {
+            SWEEP_NEIGHBOUR(j1, j1 + ncx, k1); /* North */
+            if (lx > 0)
+                SWEEP_NEIGHBOUR(j1, j1 + ncx - 1, k1); /* North-West */
+            if (lx + 1 < ncx)
+                SWEEP_NEIGHBOUR(j1, j1 + ncx + 1, k1); /* North-East */
         }
     }
+}
+
+/* a cell with itself: boundary-fluid from the boundary pass, fluid-fluid
+ * once (j after i in the list) */
+static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
+{
+    const struct sph_cells *c = &run->cells;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    const sph_real fourh2 = run->par.fourh2;
+    const int *st = c->start[k1];
+    const int na = st[j1 + 1] - st[j1];
+    (void)ctx;
+    if (na == 0)
+        return;
+    if (k1 == KIND_BOUNDARY) {
+        SWEEP_CELLS(j1, j1, KIND_BOUNDARY, KIND_FLUID);
+        return;
+    }
+    const int *la = c->list[k1] + st[j1];
+    for (int ii = 0; ii < na; ii++) {
+        const int i = la[ii];
+        const sph_pos xi = x[i], zi = z[i];
+        SWEEP_I_BEGIN(run, ctx, i);
+        for (int jj = ii + 1; jj < na; jj++) {
+            const int j = la[jj];
+            const sph_pos drx = xi - x[j], drz = zi - z[j];
+            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+            if (rr2 < fourh2 && rr2 > R(1.e-18))
+                SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);
+        }
+        SWEEP_I_END(run, ctx, i);
+    }
+}
+
+static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
+{
+    const int ncz = run->cells.ncz, nct = run->cells.nct;
+#if SPH_LEGACY_EXACT
+    for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
+        for (int lz = 0; lz < ncz; lz++)
+            SWEEP_ROW(run, ctx, k1, lz);
+        for (int j1 = 0; j1 < nct; j1++)
+            SWEEP_SELF(run, ctx, k1, j1);
+    }
+#else
+#pragma omp parallel
+    {
+#ifdef SWEEP_CTX_DEFAULT
+        SWEEP_CTX_TYPE *tctx = ctx;
+#else
+        SWEEP_CTX_TYPE local;
+        SWEEP_CTX_INIT(run, &local);
+        SWEEP_CTX_TYPE *tctx = &local;
+#endif
+        for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
+            for (int parity = 0; parity < 2; parity++) {
+#pragma omp for schedule(dynamic, 1)
+                for (int lz = parity; lz < ncz; lz += 2)
+                    SWEEP_ROW(run, tctx, k1, lz);
+            }
+#pragma omp for schedule(dynamic, 16)
+            for (int j1 = 0; j1 < nct; j1++)
+                SWEEP_SELF(run, tctx, k1, j1);
+        }
+#ifndef SWEEP_CTX_DEFAULT
+#pragma omp critical
+        SWEEP_CTX_MERGE(run, ctx, &local);
+#endif
+    }
+#endif
+}
+
 #undef SWEEP_CELLS
 #undef SWEEP_NEIGHBOUR
-}
+#undef SWEEP_ROW
+#undef SWEEP_SELF
+#undef SWEEP_CAT
+#undef SWEEP_CAT2
+#ifdef SWEEP_I_DEFAULT_HOOKS
+#undef SWEEP_I_BEGIN
+#undef SWEEP_I_END
+#undef SWEEP_I_DEFAULT_HOOKS
+#endif
+#ifdef SWEEP_CTX_DEFAULT
+#undef SWEEP_CTX_TYPE
+#undef SWEEP_CTX_DEFAULT
+#endif

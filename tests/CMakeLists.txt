@@ -22,9 +22,10 @@ set(SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 function(sph_test name)
   cmake_parse_arguments(T "" "LABEL" "COMMAND" ${ARGN})
   add_test(NAME ${name} COMMAND ${T_COMMAND})
-  set(env "")
+  # one thread per test: ctest -j runs several at once
+  set(env "OMP_NUM_THREADS=1")
   if(SPH_HAVE_LEGACY)
-    set(env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
+    list(APPEND env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" SKIP_RETURN_CODE 77
                        ENVIRONMENT "${env}")
@@ -144,6 +145,12 @@ sph_test(agreement_Case2 LABEL agreement
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
                  --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+# results do not depend on the number of threads
+sph_test(threads_identical LABEL agreement
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case1/Case1.txt 0.1)
+set_tests_properties(threads_identical PROPERTIES ENVIRONMENT "" PROCESSORS 2)
+
 # legacy-exact mode: the Fortran's files byte for byte
 sph_test(legacy_exact_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>

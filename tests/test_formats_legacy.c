@@ -66,7 +66,7 @@ static enum sph_status rewrite(enum kind kind, const char *text, size_t len, con
             struct io_col c[IO_PART_NCOL];
             for (int k = 0; k < IO_PART_NCOL; k++)
                 c[k] = (struct io_col){.d = p.col[k]};
-            io_part_write(out, p.n, c);
+            io_part_write(out, p.n, c, NULL);
             io_part_free(&p);
         }
         break;

@@ -71,7 +71,7 @@ static void part(void)
     struct strbuf a, b;
     sb_init(&a);
     sb_init(&b);
-    io_part_write(&a, 3, cols);
+    io_part_write(&a, 3, cols, NULL);
     CHECK_INT(a.len, 3 * 113);
     CHECK(strncmp(a.data + 113, "  0.45000000E-01  0.15000000E-01 -0.25000000E+00  0.35000000E+01",
                   64) == 0);
@@ -82,7 +82,7 @@ static void part(void)
     const struct io_col cols2[IO_PART_NCOL] = {
         {.d = back.col[0]}, {.d = back.col[1]}, {.d = back.col[2]}, {.d = back.col[3]},
         {.d = back.col[4]}, {.d = back.col[5]}, {.d = back.col[6]}};
-    io_part_write(&b, back.n, cols2);
+    io_part_write(&b, back.n, cols2, NULL);
     CHECK_STR(b.data, a.data);
     io_part_free(&back);
     /* errors: wrong row count, truncated row, NaN */

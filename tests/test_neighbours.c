@@ -14,13 +14,17 @@ static void visit(struct sph_run *run, int i, int j, sph_real rr2)
 {
     (void)run;
     (void)rr2;
-    int a = i < j ? i : j, b = i < j ? j : i;
-    if (b < nbound)
-        wrong++; /* boundary-boundary */
+    /* storage slots back to case indices */
+    int ci = run->p.id[i], cj = run->p.id[j];
+    int a = ci < cj ? ci : cj, b = ci < cj ? cj : ci;
     unsigned char *s = &seen[(size_t)a * npart + (size_t)b];
-    if (*s)
-        duplicates++;
+    /* the sweep may run on several threads */
+#pragma omp atomic
+    wrong += b < nbound; /* boundary-boundary */
+#pragma omp atomic
+    duplicates += *s;
     *s = 1;
+#pragma omp atomic
     visits++;
 }
 
@@ -77,7 +81,8 @@ static void one_case(size_t n, int nb, double h, double lx, double lz)
         for (size_t j = i + 1; j < n; j++) {
             if ((int)j < nb)
                 continue;
-            sph_pos dx = run.p.x[i] - run.p.x[j], dz = run.p.z[i] - run.p.z[j];
+            const size_t si = (size_t)run.p.slot[i], sj = (size_t)run.p.slot[j];
+            sph_pos dx = run.p.x[si] - run.p.x[sj], dz = run.p.z[si] - run.p.z[sj];
             sph_real rr2 = (sph_real)(dx * dx + dz * dz);
             if (rr2 < run.par.fourh2 && rr2 > R(1e-18)) {
                 expected++;

@@ -33,7 +33,11 @@ int main(void)
     const sph_pos drx = p->x[0] - p->x[1], drz = p->z[0] - p->z[1];
     CHECK((drx * (p->u[0] - p->u[1]) + drz * (p->w[0] - p->w[1])) > 0);
     const sph_real frx = (sph_real)-4.57e-2, frz = (sph_real)4.57e-2, wab = (sph_real)0.05;
-    pair_dynamic(&run, 0, 1, drx, drz, (sph_real)(drx * drx + drz * drz), wab, frx, frz);
+    struct pair_acc acc;
+    pair_acc_load(p, 0, &acc);
+    sph_real vdt = 0;
+    pair_dynamic(&run, &vdt, &acc, 0, 1, drx, drz, (sph_real)(drx * drx + drz * drz), wab, frx, frz);
+    pair_acc_store(p, 0, &acc);
     printf("a_i = (%.4f, %.4f), a_j = (%.4f, %.4f)\n", (double)p->ax[0], (double)p->az[0],
            (double)p->ax[1], (double)p->az[1]);
     CHECK_NEAR(p->ax[0], 9.14e-2, 5e-5);

@@ -1,6 +1,7 @@
 #include "dbc.h"
 
 #include "../eos/eos.h"
+#include "../parallel.h"
 
 void dbc_predict(struct sph_run *run, sph_real dt2)
 {
@@ -12,6 +13,7 @@ void dbc_predict(struct sph_run *run, sph_real dt2)
     run->nstep_dbc++;
     if (run->nstep_dbc % SPH_OPT(run, dbc_period) != 0)
         return;
+    SPH_PARALLEL_FOR
     for (size_t i = 0; i < (size_t)run->par.nb; i++) {
         p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
         if (p->rho[i] < rho0)
@@ -30,6 +32,7 @@ void dbc_correct_half(struct sph_run *run, sph_real dt2)
         return;
     struct sph_particles *p = &run->p;
     const sph_real rho0 = run->par.rho0;
+    SPH_PARALLEL_FOR
     for (size_t i = 0; i < (size_t)run->par.nb; i++) {
         p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
         if (p->rho[i] < rho0)
@@ -44,6 +47,7 @@ void dbc_correct_final(struct sph_run *run)
         return;
     struct sph_particles *p = &run->p;
     const sph_real rho0 = run->par.rho0;
+    SPH_PARALLEL_FOR
     for (size_t i = 0; i < (size_t)run->par.nb; i++) {
         p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
         if (p->rho[i] < rho0)

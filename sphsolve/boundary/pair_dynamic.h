@@ -25,8 +25,30 @@ SPH_PAIR_FN sph_real tensile_term(const struct sph_run *run, int i, int j, sph_r
     return (ra + rb) * fab;
 }
 
-SPH_PAIR_FN void pair_dynamic(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
-                                sph_real rr2, sph_real wab, sph_real frx, sph_real frz)
+/* particle i's sums, kept in registers over a row of pairs */
+struct pair_acc {
+    sph_real ax, az, ar, ate, ux, wx;
+};
+
+static inline void pair_acc_load(const struct sph_particles *p, int i, struct pair_acc *a)
+{
+    *a = (struct pair_acc){p->ax[i], p->az[i], p->ar[i], p->ate[i], p->ux[i], p->wx[i]};
+}
+
+static inline void pair_acc_store(struct sph_particles *p, int i, const struct pair_acc *a)
+{
+    p->ax[i] = a->ax;
+    p->az[i] = a->az;
+    p->ar[i] = a->ar;
+    p->ate[i] = a->ate;
+    p->ux[i] = a->ux;
+    p->wx[i] = a->wx;
+}
+
+/* visc_dt: the running max of v.r/(r^2 + eta^2) for the time step */
+SPH_PAIR_FN void pair_dynamic(struct sph_run *run, sph_real *visc_dt, struct pair_acc *ai, int i,
+                              int j, sph_pos drx, sph_pos drz, sph_real rr2, sph_real wab,
+                              sph_real frx, sph_real frz)
 {
     struct sph_particles *p = &run->p;
     const struct sph_params *k = &run->par;
@@ -40,36 +62,39 @@ SPH_PAIR_FN void pair_dynamic(struct sph_run *run, int i, int j, sph_pos drx, sp
     const sph_real cbar = R(0.5) * (p->cs[i] + p->cs[j]);
     const sph_real dot = (sph_real)(drx * dux + drz * duz);
 
-    run->visc_dt = r_max(dot / (rr2 + k->eta2), run->visc_dt);
+    /* approaching pairs (dot <= 0) cannot raise the maximum, which starts
+     * at 0: the division is skipped, the result is the same */
+    if (dot > 0)
+        *visc_dt = r_max(dot / (rr2 + k->eta2), *visc_dt);
 
     sph_real p_v = p->pr[i] + p->pr[j];
     if (k->tensile)
         p_v = p_v + tensile_term(run, i, j, wab);
 
-    ax[i] = ax[i] - m[j] * p_v * frx;
-    az[i] = az[i] - m[j] * p_v * frz;
+    ai->ax = ai->ax - m[j] * p_v * frx;
+    ai->az = ai->az - m[j] * p_v * frz;
     ax[j] = ax[j] + m[i] * p_v * frx;
     az[j] = az[j] + m[i] * p_v * frz;
 
     const sph_real pi_visc = viscosity_artificial(k, dot, rr2, cbar, robar);
-    ax[i] = ax[i] - m[j] * pi_visc * frx;
-    az[i] = az[i] - m[j] * pi_visc * frz;
+    ai->ax = ai->ax - m[j] * pi_visc * frx;
+    ai->az = ai->az - m[j] * pi_visc * frz;
     ax[j] = ax[j] + m[i] * pi_visc * frx;
     az[j] = az[j] + m[i] * pi_visc * frz;
 
     const sph_real vgrad = frx * dux + frz * duz;
     const sph_real term2 = R(0.5) * pi_visc * vgrad;
     const sph_real term1 = R(0.5) * p_v * vgrad;
-    p->ate[i] = p->ate[i] + m[j] * (term1 + term2);
+    ai->ate = ai->ate + m[j] * (term1 + term2);
     p->ate[j] = p->ate[j] + m[i] * (term1 + term2);
 
     const sph_real dot2 = dux * frx + duz * frz;
-    p->ar[i] = p->ar[i] + m[j] * dot2;
+    ai->ar = ai->ar + m[j] * dot2;
     p->ar[j] = p->ar[j] + m[i] * dot2;
 
     const sph_real sj = m[j] * wab * one_over_rhobar;
-    p->ux[i] = p->ux[i] - dux * sj;
-    p->wx[i] = p->wx[i] - duz * sj;
+    ai->ux = ai->ux - dux * sj;
+    ai->wx = ai->wx - duz * sj;
     const sph_real si = m[i] * wab * one_over_rhobar;
     p->ux[j] = p->ux[j] + dux * si;
     p->wx[j] = p->wx[j] + duz * si;

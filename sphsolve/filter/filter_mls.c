@@ -5,6 +5,7 @@
  * the legacy's unpivoted Crout LU, singular cases fall back to Shepard. */
 #include "../eos/eos.h"
 #include "../kernel/kernel.h"
+#include "../parallel.h"
 #include "filter.h"
 
 enum { A11, A12, A13, A22, A23, A33 };
@@ -138,6 +139,7 @@ void filter_mls(struct sph_run *run)
     struct sph_particles *p = &run->p;
     const sph_real adh = run->par.adh;
     const size_t nb = (size_t)run->par.nb;
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         p->pvol[i] = p->m[i] / p->rho[i];
         p->rho_sum[i] = 0;
@@ -145,6 +147,7 @@ void filter_mls(struct sph_run *run)
             p->mls[6 * i + e] = 0;
     }
     sweep_mls_moments(run, NULL);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         sph_real *m = p->mls + 6 * i;
         m[A11] = m[A11] + adh * p->m[i] / p->rho[i];
@@ -165,6 +168,7 @@ void filter_mls(struct sph_run *run)
         }
     }
     sweep_mls_density(run, NULL);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         p->rho_sum[i] = p->rho_sum[i] + p->beta0[i] * adh * p->m[i];
         p->rho[i] = p->rho_sum[i];

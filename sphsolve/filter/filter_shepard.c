@@ -1,5 +1,6 @@
 #include "../eos/eos.h"
 #include "../kernel/kernel.h"
+#include "../parallel.h"
 #include "filter.h"
 
 static inline void shepard_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
@@ -27,11 +28,13 @@ void filter_shepard(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
     const sph_real adh = run->par.adh;
+    SPH_PARALLEL_FOR
     for (size_t i = (size_t)run->par.nstart - 1; i < p->n; i++) {
         p->sum_wab[i] = 0;
         p->rho_sum[i] = 0;
     }
     sweep_shepard(run, NULL);
+    SPH_PARALLEL_FOR
     for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
         /* self contribution W(0) */
         p->sum_wab[i] = p->sum_wab[i] + adh * p->m[i] / p->rho[i];

@@ -4,6 +4,7 @@
 #ifndef SPH_INTEGRATOR_H
 #define SPH_INTEGRATOR_H
 
+#include "../parallel.h"
 #include "../run.h"
 
 enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err);
@@ -18,6 +19,7 @@ static inline enum sph_status integrator_step(struct sph_run *run, struct sph_er
 static inline void stage_update(size_t n, sph_real *y, const sph_real *y0, const sph_real *f,
                                 sph_real h)
 {
+    SPH_PARALLEL_FOR
     for (size_t i = 0; i < n; i++)
         y[i] = y0[i] + h * f[i];
 }

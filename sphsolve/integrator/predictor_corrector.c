@@ -10,6 +10,7 @@
 #include "../eos/eos.h"
 #include "../interaction.h"
 #include "../objects/gate.h"
+#include "../parallel.h"
 #include "../timestep.h"
 
 /* refresh lists, sweep, gravity and XSPH */
@@ -35,6 +36,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         return st;
     if (run->par.variable_dt)
         run->ddt_p = timestep_variable(run);
+    SPH_PARALLEL_FOR
     for (size_t i = first; i < n; i++) {
         p->xo[i] = p->x[i];
         p->zo[i] = p->z[i];
@@ -43,6 +45,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         p->rhoo[i] = p->rho[i];
         p->teo[i] = p->te[i];
     }
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
         p->pvol[i] = p->m[i] / p->rho[i];
@@ -50,6 +53,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         eos_particle(run, i);
     }
     dbc_predict(run, dt2);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->x[i] = p->xo[i] + dt2 * p->xdot[i];
         p->z[i] = p->zo[i] + dt2 * p->zdot[i];
@@ -67,12 +71,14 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     stage_update(n - nb, p->rho + nb, p->rhoo + nb, p->rdot + nb, dt2);
     stage_update(n - nb, p->te + nb, p->teo + nb, p->tedot + nb, dt2);
     dbc_correct_half(run, dt2);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->x[i] = p->xo[i] + dt2 * p->xdot[i];
         p->z[i] = p->zo[i] + dt2 * p->zdot[i];
     }
     stage_update(n - nb, p->u + nb, p->uo + nb, p->udot + nb, dt2);
     stage_update(n - nb, p->w + nb, p->wo + nb, p->wdot + nb, dt2);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
         p->pvol[i] = p->m[i] / p->rho[i];
@@ -80,6 +86,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         eos_particle(run, i);
     }
     dbc_correct_final(run);
+    SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->x[i] = R(2.0) * p->x[i] - p->xo[i];
         p->z[i] = R(2.0) * p->z[i] - p->zo[i];

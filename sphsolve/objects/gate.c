@@ -7,7 +7,7 @@ void gate_move(struct sph_run *run)
         return;
     struct sph_particles *p = &run->p;
     for (int k = g->first; k <= g->last; k++) {
-        size_t i = (size_t)k - 1;
+        size_t i = (size_t)p->slot[k - 1];
         p->x[i] = p->x[i] + g->vx * run->dt;
         sph_pos z = p->z[i] + g->vz * run->dt;
         p->z[i] = z <= run->zmax_ini ? z : run->zmax_ini;

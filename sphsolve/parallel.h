@@ -1,0 +1,20 @@
+/* Threads: OpenMP where the compiler has it. Loops marked SPH_PARALLEL_FOR
+ * work element by element, so their results do not depend on the number
+ * of threads; the pair sweeps get the same property from their row order
+ * (sweep.h). Sums over particles (energies) and the time-step maximum stay
+ * serial: their order is part of the result. */
+#ifndef SPH_PARALLEL_H
+#define SPH_PARALLEL_H
+
+#if defined(_OPENMP)
+#include <omp.h>
+#define SPH_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
+static inline int sph_threads(void) { return omp_get_max_threads(); }
+static inline void sph_set_threads(int n) { omp_set_num_threads(n); }
+#else
+#define SPH_PARALLEL_FOR
+static inline int sph_threads(void) { return 1; }
+static inline void sph_set_threads(int n) { (void)n; }
+#endif
+
+#endif
