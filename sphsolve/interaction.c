@@ -96,30 +96,4 @@ void interaction_forces(struct sph_run *run)
         break;
     }
     run->visc_dt = ctx.visc_dt;
-    const sph_real eps = run->par.eps;
-    SPH_PARALLEL_FOR
-    for (size_t i = (size_t)run->par.nstart - 1; i < n; i++) {
-        p->udot[i] = p->ax[i];
-        p->wdot[i] = p->az[i];
-        p->rdot[i] = p->ar[i];
-        p->xcor[i] = eps * p->ux[i];
-        p->zcor[i] = eps * p->wx[i];
-        p->tedot[i] = p->ate[i];
-    }
-}
-
-void interaction_correct(struct sph_run *run)
-{
-    struct sph_particles *p = &run->p;
-    const sph_real grx = run->par.grx, grz = run->par.grz;
-    SPH_PARALLEL_FOR
-    for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
-        p->udot[i] = p->udot[i] + grx * (sph_real)p->flag[i];
-        p->wdot[i] = p->wdot[i] + grz * (sph_real)p->flag[i];
-    }
-    SPH_PARALLEL_FOR
-    for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
-        p->xdot[i] = p->u[i] + p->xcor[i];
-        p->zdot[i] = p->w[i] + p->zcor[i];
-    }
 }

@@ -1,13 +1,12 @@
-/* The force sweep ("ac"): accelerations, density and energy rates and the
- * XSPH correction of every integrated particle, then gravity and XSPH
- * velocities ("correct"). */
+/* The force sweep ("ac"): for every integrated particle the SPH
+ * acceleration (without gravity), density and thermal-energy rates and the
+ * XSPH sum, in p->ax, az, ar, ate, ux, wx. integrator/rates.h forms the
+ * integrators' rates from them. */
 #ifndef SPH_INTERACTION_H
 #define SPH_INTERACTION_H
 
 #include "run.h"
 
 void interaction_forces(struct sph_run *run);
-/* adds gravity to the fluid and sets xdot = u + xcor */
-void interaction_correct(struct sph_run *run);
 
 #endif

@@ -6,8 +6,7 @@
 #define POS_FIELDS(X) X(x) X(z) X(xo) X(zo)
 #define REAL_FIELDS(X)                                                                            \
     X(u) X(w) X(uo) X(wo) X(rho) X(rhoo) X(p) X(cs) X(m) X(pvol) X(pr) X(te) X(teo) X(ax) X(az)   \
-    X(ar) X(ate) X(ux) X(wx) X(udot) X(wdot) X(rdot) X(tedot) X(xdot) X(zdot) X(xcor) X(zcor)     \
-    X(sum_wab) X(rho_sum) X(beta0) X(beta1x) X(beta1z)
+    X(ar) X(ate) X(ux) X(wx)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -24,12 +23,11 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
     p->id = calloc(k, sizeof *p->id);
     p->slot = calloc(k, sizeof *p->slot);
     p->scratch = calloc(k, sizeof *p->scratch);
-    p->mls = calloc(6 * k, sizeof *p->mls);
     p->n = n;
     bad |= !p->id || !p->slot || !p->scratch;
     for (size_t i = 0; !bad && i < n; i++)
         p->id[i] = p->slot[i] = (int)i;
-    if (bad || !p->flag || !p->mls) {
+    if (bad || !p->flag) {
         particles_free(p);
         return sph_fail(err, SPH_EFAIL, "out of memory for %zu particles", n);
     }
@@ -43,7 +41,6 @@ void particles_free(struct sph_particles *p)
     REAL_FIELDS(FREE)
 #undef FREE
     free(p->flag);
-    free(p->mls);
     free(p->id);
     free(p->slot);
     free(p->scratch);
@@ -87,12 +84,6 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
 #undef PERM_REAL
     permute_int(p->flag, p->scratch, first, m, order);
     permute_int(p->id, p->scratch, first, m, order);
-    for (int e = 0; e < 6; e++) {
-        for (size_t s = 0; s < m; s++)
-            p->scratch[s] = (double)p->mls[6 * (size_t)order[s] + (size_t)e];
-        for (size_t s = 0; s < m; s++)
-            p->mls[6 * (first + s) + (size_t)e] = (sph_real)p->scratch[s];
-    }
     for (size_t s = first; s < last; s++)
         p->slot[p->id[s]] = (int)s;
 }

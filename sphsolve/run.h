@@ -44,10 +44,9 @@ struct sph_particles {
     sph_real *u, *w, *uo, *wo;
     sph_real *rho, *rhoo, *p, *cs, *m, *pvol, *pr;
     sph_real *te, *teo; /* thermal energy */
-    /* accumulated in the interaction sweep */
+    /* accumulated in the interaction sweep; the integrator's rates are
+     * formed from them on the fly (rates.h) */
     sph_real *ax, *az, *ar, *ate, *ux, *wx;
-    /* rates used by the integrator */
-    sph_real *udot, *wdot, *rdot, *tedot, *xdot, *zdot, *xcor, *zcor;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is
@@ -55,10 +54,9 @@ struct sph_particles {
      * slot[k] the slot of particle k. Files are always in case order. */
     int *id, *slot;
     double *scratch; /* one value per particle, for reordering */
-    /* density-filter scratch */
-    sph_real *sum_wab, *rho_sum;
-    sph_real *mls; /* 6 entries per particle: A11 A12 A13 A22 A23 A33 */
-    sph_real *beta0, *beta1x, *beta1z;
+    /* The density filters run between steps, when the sweep sums (ax ..
+     * wx, pr) and the start-of-step copies (uo, wo, rhoo, teo) are dead:
+     * their scratch lives there (filter_*.c), so no memory is spent on it. */
 };
 
 /* Square cells of side 2h; two lists per cell (boundary, fluid), each in

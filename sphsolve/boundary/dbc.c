@@ -15,11 +15,11 @@ void dbc_predict(struct sph_run *run, sph_real dt2)
         return;
     SPH_PARALLEL_FOR
     for (size_t i = 0; i < (size_t)run->par.nb; i++) {
-        p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
+        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         if (p->rho[i] < rho0)
             p->rho[i] = rho0;
         p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = p->teo[i] + dt2 * p->tedot[i];
+        p->te[i] = p->teo[i] + dt2 * p->ate[i];
         eos_particle(run, i);
     }
     run->idbc = 1;
@@ -34,10 +34,10 @@ void dbc_correct_half(struct sph_run *run, sph_real dt2)
     const sph_real rho0 = run->par.rho0;
     SPH_PARALLEL_FOR
     for (size_t i = 0; i < (size_t)run->par.nb; i++) {
-        p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
+        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         if (p->rho[i] < rho0)
             p->rho[i] = rho0;
-        p->te[i] = p->teo[i] + dt2 * p->tedot[i];
+        p->te[i] = p->teo[i] + dt2 * p->ate[i];
     }
 }
 

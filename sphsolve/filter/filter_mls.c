@@ -8,7 +8,19 @@
 #include "../parallel.h"
 #include "filter.h"
 
-enum { A11, A12, A13, A22, A23, A33 };
+/* Scratch in arrays that are dead between steps (run.h): the six moments
+ * A11 A12 A13 A22 A23 A33, beta0/1x/1z and the corrected density sum. */
+struct mls_scratch {
+    sph_real *a11, *a12, *a13, *a22, *a23, *a33;
+    sph_real *beta0, *beta1x, *beta1z;
+    sph_real *rho_sum;
+};
+
+static struct mls_scratch scratch_of(struct sph_particles *p)
+{
+    return (struct mls_scratch){p->ax, p->az, p->ar, p->ate, p->ux, p->wx,
+                                p->pr, p->uo, p->wo, p->rhoo};
+}
 
 static inline void mls_moments_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
                                     sph_real rr2)
@@ -19,19 +31,19 @@ static inline void mls_moments_pair(struct sph_run *run, int i, int j, sph_pos d
     sph_real wab, frx, frz;
     kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
     const sph_real vj = p->pvol[j], vi = p->pvol[i];
-    sph_real *ai = p->mls + 6 * (size_t)i, *aj = p->mls + 6 * (size_t)j;
-    ai[A11] = ai[A11] + wab * vj;
-    ai[A12] = (sph_real)(ai[A12] + drx * wab * vj);
-    ai[A13] = (sph_real)(ai[A13] + drz * wab * vj);
-    ai[A22] = (sph_real)(ai[A22] + drx * drx * wab * vj);
-    ai[A23] = (sph_real)(ai[A23] + drx * drz * wab * vj);
-    ai[A33] = (sph_real)(ai[A33] + drz * drz * wab * vj);
-    aj[A11] = aj[A11] + wab * vi;
-    aj[A12] = (sph_real)(aj[A12] - drx * wab * vi);
-    aj[A13] = (sph_real)(aj[A13] - drz * wab * vi);
-    aj[A22] = (sph_real)(aj[A22] + drx * drx * wab * vi);
-    aj[A23] = (sph_real)(aj[A23] + drx * drz * wab * vi);
-    aj[A33] = (sph_real)(aj[A33] + drz * drz * wab * vi);
+    const struct mls_scratch s = scratch_of(p);
+    s.a11[i] = s.a11[i] + wab * vj;
+    s.a12[i] = (sph_real)(s.a12[i] + drx * wab * vj);
+    s.a13[i] = (sph_real)(s.a13[i] + drz * wab * vj);
+    s.a22[i] = (sph_real)(s.a22[i] + drx * drx * wab * vj);
+    s.a23[i] = (sph_real)(s.a23[i] + drx * drz * wab * vj);
+    s.a33[i] = (sph_real)(s.a33[i] + drz * drz * wab * vj);
+    s.a11[j] = s.a11[j] + wab * vi;
+    s.a12[j] = (sph_real)(s.a12[j] - drx * wab * vi);
+    s.a13[j] = (sph_real)(s.a13[j] - drz * wab * vi);
+    s.a22[j] = (sph_real)(s.a22[j] + drx * drx * wab * vi);
+    s.a23[j] = (sph_real)(s.a23[j] + drx * drz * wab * vi);
+    s.a33[j] = (sph_real)(s.a33[j] + drz * drz * wab * vi);
 }
 
 static inline void mls_density_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
@@ -42,10 +54,11 @@ static inline void mls_density_pair(struct sph_run *run, int i, int j, sph_pos d
         return;
     sph_real wab, frx, frz;
     kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
-    const sph_real wi = (sph_real)((p->beta0[i] + p->beta1x[i] * drx + p->beta1z[i] * drz) * wab);
-    const sph_real wj = (sph_real)((p->beta0[j] - p->beta1x[j] * drx - p->beta1z[j] * drz) * wab);
-    p->rho_sum[i] = p->rho_sum[i] + p->m[j] * wi;
-    p->rho_sum[j] = p->rho_sum[j] + p->m[i] * wj;
+    const struct mls_scratch s = scratch_of(p);
+    const sph_real wi = (sph_real)((s.beta0[i] + s.beta1x[i] * drx + s.beta1z[i] * drz) * wab);
+    const sph_real wj = (sph_real)((s.beta0[j] - s.beta1x[j] * drx - s.beta1z[j] * drz) * wab);
+    s.rho_sum[i] = s.rho_sum[i] + p->m[j] * wi;
+    s.rho_sum[j] = s.rho_sum[j] + p->m[i] * wj;
 }
 
 #define SWEEP_NAME sweep_mls_moments
@@ -137,41 +150,41 @@ static void lu_solve(const sph_real lu[3][3], const sph_real b[3], sph_real x[3]
 void filter_mls(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
+    const struct mls_scratch s = scratch_of(p);
     const sph_real adh = run->par.adh;
     const size_t nb = (size_t)run->par.nb;
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         p->pvol[i] = p->m[i] / p->rho[i];
-        p->rho_sum[i] = 0;
-        for (int e = 0; e < 6; e++)
-            p->mls[6 * i + e] = 0;
+        s.rho_sum[i] = 0;
+        s.a11[i] = s.a12[i] = s.a13[i] = s.a22[i] = s.a23[i] = s.a33[i] = 0;
     }
     sweep_mls_moments(run, NULL);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
-        sph_real *m = p->mls + 6 * i;
-        m[A11] = m[A11] + adh * p->m[i] / p->rho[i];
-        const sph_real a[3][3] = {
-            {m[A11], m[A12], m[A13]}, {m[A12], m[A22], m[A23]}, {m[A13], m[A23], m[A33]}};
+        s.a11[i] = s.a11[i] + adh * p->m[i] / p->rho[i];
+        const sph_real a[3][3] = {{s.a11[i], s.a12[i], s.a13[i]},
+                                  {s.a12[i], s.a22[i], s.a23[i]},
+                                  {s.a13[i], s.a23[i], s.a33[i]}};
         sph_real lu[3][3];
         if (lu_decompose(a, lu)) {
-            p->beta0[i] = R(1.0) / m[A11];
-            p->beta1x[i] = 0;
-            p->beta1z[i] = 0;
+            s.beta0[i] = R(1.0) / s.a11[i];
+            s.beta1x[i] = 0;
+            s.beta1z[i] = 0;
         } else {
             const sph_real e1[3] = {R(1.0), R(0.0), R(0.0)};
             sph_real col[3];
             lu_solve(lu, e1, col);
-            p->beta0[i] = col[0];
-            p->beta1x[i] = col[1];
-            p->beta1z[i] = col[2];
+            s.beta0[i] = col[0];
+            s.beta1x[i] = col[1];
+            s.beta1z[i] = col[2];
         }
     }
     sweep_mls_density(run, NULL);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
-        p->rho_sum[i] = p->rho_sum[i] + p->beta0[i] * adh * p->m[i];
-        p->rho[i] = p->rho_sum[i];
+        s.rho_sum[i] = s.rho_sum[i] + s.beta0[i] * adh * p->m[i];
+        p->rho[i] = s.rho_sum[i];
         eos_particle(run, i);
     }
 }

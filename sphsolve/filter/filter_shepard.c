@@ -3,19 +3,24 @@
 #include "../parallel.h"
 #include "filter.h"
 
+/* scratch in arrays that are dead between steps (run.h) */
+#define SUM_WAB(p) ((p)->ax)
+#define RHO_SUM(p) ((p)->az)
+
 static inline void shepard_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
                                 sph_real rr2)
 {
     struct sph_particles *p = &run->p;
+    sph_real *sum_wab = SUM_WAB(p), *rho_sum = RHO_SUM(p);
     const int nb = run->par.nb;
     if (i < nb || j < nb)
         return;
     sph_real wab, frx, frz;
     kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
-    p->sum_wab[i] = p->sum_wab[i] + wab * p->pvol[j];
-    p->rho_sum[i] = p->rho_sum[i] + p->m[j] * wab;
-    p->sum_wab[j] = p->sum_wab[j] + wab * p->pvol[i];
-    p->rho_sum[j] = p->rho_sum[j] + p->m[i] * wab;
+    sum_wab[i] = sum_wab[i] + wab * p->pvol[j];
+    rho_sum[i] = rho_sum[i] + p->m[j] * wab;
+    sum_wab[j] = sum_wab[j] + wab * p->pvol[i];
+    rho_sum[j] = rho_sum[j] + p->m[i] * wab;
 }
 
 #define SWEEP_NAME sweep_shepard
@@ -27,19 +32,20 @@ static inline void shepard_pair(struct sph_run *run, int i, int j, sph_pos drx, 
 void filter_shepard(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
+    sph_real *sum_wab = SUM_WAB(p), *rho_sum = RHO_SUM(p);
     const sph_real adh = run->par.adh;
     SPH_PARALLEL_FOR
     for (size_t i = (size_t)run->par.nstart - 1; i < p->n; i++) {
-        p->sum_wab[i] = 0;
-        p->rho_sum[i] = 0;
+        sum_wab[i] = 0;
+        rho_sum[i] = 0;
     }
     sweep_shepard(run, NULL);
     SPH_PARALLEL_FOR
     for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
         /* self contribution W(0) */
-        p->sum_wab[i] = p->sum_wab[i] + adh * p->m[i] / p->rho[i];
-        p->rho_sum[i] = p->rho_sum[i] + adh * p->m[i];
-        p->rho[i] = p->rho_sum[i] / p->sum_wab[i];
+        sum_wab[i] = sum_wab[i] + adh * p->m[i] / p->rho[i];
+        rho_sum[i] = rho_sum[i] + adh * p->m[i];
+        p->rho[i] = rho_sum[i] / sum_wab[i];
         p->pvol[i] = p->m[i] / p->rho[i];
         eos_particle(run, i);
     }

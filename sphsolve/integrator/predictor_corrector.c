@@ -12,16 +12,30 @@
 #include "../objects/gate.h"
 #include "../parallel.h"
 #include "../timestep.h"
+#include "rates.h"
 
-/* refresh lists, sweep, gravity and XSPH */
+/* refresh the lists and sweep */
 static enum sph_status rates(struct sph_run *run, struct sph_err *err)
 {
     enum sph_status st = cells_refresh(run, err);
     if (st)
         return st;
     interaction_forces(run);
-    interaction_correct(run);
     return SPH_OK;
+}
+
+/* the fluid's half step from the saved state: positions first (their rate
+ * is the stage's velocity), then velocities */
+static void half_step_motion(struct sph_run *run, size_t nb, size_t n, sph_real dt2)
+{
+    struct sph_particles *p = &run->p;
+    SPH_PARALLEL_FOR
+    for (size_t i = nb; i < n; i++) {
+        p->x[i] = p->xo[i] + dt2 * rate_x(run, i);
+        p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
+        p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
+        p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
+    }
 }
 
 enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err)
@@ -47,19 +61,13 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     }
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
-        p->rho[i] = p->rhoo[i] + dt2 * p->rdot[i];
+        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = p->teo[i] + dt2 * p->tedot[i];
+        p->te[i] = p->teo[i] + dt2 * p->ate[i];
         eos_particle(run, i);
     }
     dbc_predict(run, dt2);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        p->x[i] = p->xo[i] + dt2 * p->xdot[i];
-        p->z[i] = p->zo[i] + dt2 * p->zdot[i];
-    }
-    stage_update(n - nb, p->u + nb, p->uo + nb, p->udot + nb, dt2);
-    stage_update(n - nb, p->w + nb, p->wo + nb, p->wdot + nb, dt2);
+    half_step_motion(run, nb, n, dt2);
 
     /* corrector */
     if ((st = rates(run, err)))
@@ -68,16 +76,13 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         run->ddt_c = timestep_variable(run);
         run->dt = r_min(run->ddt_p, run->ddt_c);
     }
-    stage_update(n - nb, p->rho + nb, p->rhoo + nb, p->rdot + nb, dt2);
-    stage_update(n - nb, p->te + nb, p->teo + nb, p->tedot + nb, dt2);
-    dbc_correct_half(run, dt2);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
-        p->x[i] = p->xo[i] + dt2 * p->xdot[i];
-        p->z[i] = p->zo[i] + dt2 * p->zdot[i];
+        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
+        p->te[i] = p->teo[i] + dt2 * p->ate[i];
     }
-    stage_update(n - nb, p->u + nb, p->uo + nb, p->udot + nb, dt2);
-    stage_update(n - nb, p->w + nb, p->wo + nb, p->wdot + nb, dt2);
+    dbc_correct_half(run, dt2);
+    half_step_motion(run, nb, n, dt2);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];

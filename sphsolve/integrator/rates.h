@@ -1,0 +1,32 @@
+/* The rates of change the integrators use, formed from the sweep sums as
+ * the legacy's `ac` and `correct` form them (SOLVER_SPEC.md §2.3):
+ * gravity on the fluid (times the in-domain flag), and the XSPH-corrected
+ * velocity x' = u + eps sum. Computed where they are used, in the same
+ * operations, rather than stored. */
+#ifndef SPH_RATES_H
+#define SPH_RATES_H
+
+#include "../run.h"
+
+static inline sph_real rate_u(const struct sph_run *run, size_t i)
+{
+    return run->p.ax[i] + run->par.grx * (sph_real)run->p.flag[i];
+}
+
+static inline sph_real rate_w(const struct sph_run *run, size_t i)
+{
+    return run->p.az[i] + run->par.grz * (sph_real)run->p.flag[i];
+}
+
+/* position rates; at the stage's velocities, so use them before updating u, w */
+static inline sph_real rate_x(const struct sph_run *run, size_t i)
+{
+    return run->p.u[i] + run->par.eps * run->p.ux[i];
+}
+
+static inline sph_real rate_z(const struct sph_run *run, size_t i)
+{
+    return run->p.w[i] + run->par.eps * run->p.wx[i];
+}
+
+#endif
