@@ -39,11 +39,12 @@ configure_file(formats/sph_version.h.in ${CMAKE_BINARY_DIR}/generated/sph_versio
 add_library(sphversion INTERFACE)
 target_include_directories(sphversion INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
+include(CTest)
+
 add_subdirectory(formats)
 add_subdirectory(sphgen)
 add_subdirectory(sphsolve)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -1,6 +1,8 @@
 option(SPH_SINGLE "Build sphsolve in single precision (float)" OFF)
 option(SPH_LEGACY_EXACT "Build sphsolve in the legacy-exact mode (float, the legacy operation order)" OFF)
 option(SPH_POSITIONS_DOUBLE "Legacy-exact mode: positions in double (cases generated with XYZ precision 2)" OFF)
+set(SPH_OPTIONS_HEADER "" CACHE FILEPATH
+    "sph_options.h of a case: build sphsolve specialised to its options (compile-time constants)")
 
 set(SPH_SOLVER_SOURCES
     params.c
@@ -43,6 +45,14 @@ if(SPH_LEGACY_EXACT)
 elseif(SPH_SINGLE)
   list(APPEND main_defs SPH_SINGLE=1)
 endif()
+if(SPH_OPTIONS_HEADER)
+  get_filename_component(SPH_OPTIONS_HEADER "${SPH_OPTIONS_HEADER}" ABSOLUTE)
+  if(NOT EXISTS "${SPH_OPTIONS_HEADER}")
+    message(FATAL_ERROR "SPH_OPTIONS_HEADER: ${SPH_OPTIONS_HEADER} does not exist")
+  endif()
+  list(APPEND main_defs "SPH_OPTIONS_HEADER=\"${SPH_OPTIONS_HEADER}\"")
+  message(STATUS "sphsolve specialised to ${SPH_OPTIONS_HEADER}")
+endif()
 sph_solver_library(sphsolver DEFINITIONS ${main_defs})
 add_executable(sphsolve main.c)
 target_link_libraries(sphsolve PRIVATE sphsolver)
@@ -54,6 +64,21 @@ sph_solver_library(sphsolver_legacy DEFINITIONS SPH_SINGLE=1 SPH_LEGACY_EXACT=1)
 add_executable(sphsolve-legacy main.c)
 target_link_libraries(sphsolve-legacy PRIVATE sphsolver_legacy)
 install(TARGETS sphsolve sphsolve-legacy)
+
+# For the tests: a solver specialised to our Case1, its header written by
+# sphgen at build time.
+if(BUILD_TESTING)
+  set(case1_dir ${CMAKE_CURRENT_BINARY_DIR}/case1_options)
+  add_custom_command(OUTPUT ${case1_dir}/sph_options.h
+                     COMMAND sphgen -q -o ${case1_dir} ${PROJECT_SOURCE_DIR}/cases/Case1/Case1.txt
+                     DEPENDS sphgen ${PROJECT_SOURCE_DIR}/cases/Case1/Case1.txt
+                     COMMENT "sph_options.h of Case1, for the specialised test solver")
+  add_custom_target(case1_options DEPENDS ${case1_dir}/sph_options.h)
+  sph_solver_library(sphsolver_case1 DEFINITIONS "SPH_OPTIONS_HEADER=\"${case1_dir}/sph_options.h\"")
+  add_dependencies(sphsolver_case1 case1_options)
+  add_executable(sphsolve-case1 main.c)
+  target_link_libraries(sphsolve-case1 PRIVATE sphsolver_case1)
+endif()
 
 add_executable(sphcompare sphcompare.c)
 target_link_libraries(sphcompare PRIVATE sphformats sphversion m)

@@ -118,6 +118,41 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
     return SPH_OK;
 }
 
+#if SPH_SPECIALISED
+/* A solver specialised at compile time runs only cases with its options. */
+static enum sph_status check_specialised(const struct indat_ctx *x, const struct sph_indat *d,
+                                         struct sph_err *err)
+{
+    const struct {
+        const char *key, *macro;
+        int built, got, applies;
+    } o[] = {
+        {"i_kernel", "SPH_KERNEL", SPH_KERNEL, d->i_kernel, 1},
+        {"i_algorithm", "SPH_INTEGRATOR", SPH_INTEGRATOR, d->i_algorithm, 1},
+        {"i_densityFilter", "SPH_DENSITY_FILTER", SPH_DENSITY_FILTER, d->i_densityFilter, 1},
+        {"ndt_FilterPerform", "SPH_FILTER_PERIOD", SPH_FILTER_PERIOD, d->ndt_FilterPerform,
+         d->i_densityFilter > 0},
+        {"i_kernelcorrection", "SPH_KERNEL_CORRECTION", SPH_KERNEL_CORRECTION,
+         d->i_kernelcorrection, 1},
+        {"i_viscos", "SPH_VISCOSITY", SPH_VISCOSITY, d->i_viscos, 1},
+        {"i_EoS", "SPH_EOS", SPH_EOS, d->i_EoS, 1},
+        {"iBC", "SPH_BOUNDARY", SPH_BOUNDARY, d->iBC, 1},
+        {"ndt_DBCPerform", "SPH_DBC_PERIOD", SPH_DBC_PERIOD, d->ndt_DBCPerform, d->iBC == 2},
+        {"iRiemannSolver", "SPH_RIEMANN", SPH_RIEMANN, d->iRiemannSolver, 1},
+        {"i_periodicOBs(1)", "SPH_PERIODIC_X", SPH_PERIODIC_X, d->i_periodicOBs[0], 1},
+    };
+    for (size_t i = 0; i < sizeof o / sizeof o[0]; i++)
+        if (o[i].applies && o[i].built != o[i].got)
+            return sph_fail(err, SPH_EINPUT,
+                            "%s:%d: %s: this solver was specialised for %d (%s in its "
+                            "sph_options.h), the case has '%d'; run it with the generic sphsolve "
+                            "or rebuild (sphrun does both)",
+                            x->path, x->lines[line_of(o[i].key)], o[i].key, o[i].built,
+                            o[i].macro, o[i].got);
+    return SPH_OK;
+}
+#endif
+
 static void take_indat(struct sph_run *run, const struct sph_indat *d)
 {
     struct sph_options *o = &run->opt;
@@ -346,6 +381,10 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     if (!st) {
         struct indat_ctx x = {path, lines};
         st = check_indat(&x, &d, err);
+#if SPH_SPECIALISED
+        if (!st)
+            st = check_specialised(&x, &d, err);
+#endif
     }
     free(path);
     if (st)

@@ -23,6 +23,7 @@ static void usage(FILE *fp)
           "  -q, --quiet    no progress lines\n"
           "  -t, --threads N  number of threads (default: OMP_NUM_THREADS, else all\n"
           "                 cores); results do not depend on it\n"
+          "      --check    read and check the case, then stop (exit 0 if it would run)\n"
           "      --trace    write a PART file after every step (the legacy trick of\n"
           "                 INDAT out = 1e-5, trec_ini = -1e-5, without editing INDAT)\n"
           "  -h, --help     this text\n"
@@ -35,20 +36,24 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
     const char *dir = ".";
-    int quiet = 0, trace = 0, ndirs = 0;
+    int quiet = 0, trace = 0, check = 0, ndirs = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
         } else if (!strcmp(a, "--version")) {
-            printf("sphsolve (sphysics-c) %s (%s), %s arithmetic, options read from INDAT\n",
-                   SPH_VERSION_STRING, SPH_GIT_REVISION, SPH_REAL_NAME);
+            printf("sphsolve (sphysics-c) %s (%s), %s arithmetic, %s\n", SPH_VERSION_STRING,
+                   SPH_GIT_REVISION, SPH_REAL_NAME,
+                   SPH_SPECIALISED ? "specialised at compile time (sph_options.h)"
+                                   : "options read from INDAT");
             return 0;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             quiet = 1;
         } else if (!strcmp(a, "--trace")) {
             trace = 1;
+        } else if (!strcmp(a, "--check")) {
+            check = 1;
         } else if (!strcmp(a, "-t") || !strcmp(a, "--threads")) {
             char *end = NULL;
             long t = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : 0;
@@ -87,6 +92,12 @@ int main(int argc, char **argv)
                SPH_VERSION_STRING, dir, run.par.np, run.par.nb, run.par.nbf, run.opt.kernel,
                (double)run.par.h, (double)run.dt, (double)run.par.tmax, (double)run.par.out,
                SPH_REAL_NAME, sph_threads());
+    if (check) {
+        if (!quiet)
+            printf("%s: the case reads and its options are implemented\n", dir);
+        run_free(&run);
+        return 0;
+    }
     struct timespec a, b;
     clock_gettime(CLOCK_MONOTONIC, &a);
     st = simulation_run(&run, &err);

@@ -31,6 +31,32 @@ struct sph_options {
 
 #ifdef SPH_OPTIONS_HEADER
 #include SPH_OPTIONS_HEADER
+#if SPH_OPTIONS_VERSION != 1
+#error "sph_options.h: written by an sphgen this solver does not know (SPH_OPTIONS_VERSION)"
+#endif
+/* what this solver implements; a header asking for more stops the build */
+#if SPH_KERNEL != 1 && SPH_KERNEL != 2 && SPH_KERNEL != 3 && SPH_KERNEL != 5
+#error "sph_options.h: SPH_KERNEL is not a kernel this solver has"
+#endif
+#if SPH_INTEGRATOR != SPH_INTEGRATOR_PREDICTOR_CORRECTOR
+#error "sph_options.h: only the predictor-corrector integrator is implemented"
+#endif
+#if SPH_VISCOSITY != SPH_VISCOSITY_ARTIFICIAL
+#error "sph_options.h: only artificial viscosity is implemented"
+#endif
+#if SPH_EOS != SPH_EOS_TAIT
+#error "sph_options.h: only the Tait equation of state is implemented"
+#endif
+#if SPH_BOUNDARY != SPH_BOUNDARY_DYNAMIC
+#error "sph_options.h: only dynamic boundaries are implemented"
+#endif
+#if SPH_KERNEL_CORRECTION != SPH_KERNEL_CORRECTION_NONE || SPH_RIEMANN != SPH_RIEMANN_NONE
+#error "sph_options.h: kernel corrections and Riemann solvers are not implemented"
+#endif
+#if SPH_PERIODIC_X || SPH_PERIODIC_Y || SPH_PERIODIC_Z
+#error "sph_options.h: periodic boundaries are not implemented"
+#endif
+#define SPH_SPECIALISED 1
 #define SPH_OPT_kernel SPH_KERNEL
 #define SPH_OPT_integrator SPH_INTEGRATOR
 #define SPH_OPT_density_filter SPH_DENSITY_FILTER
@@ -44,6 +70,7 @@ struct sph_options {
 #define SPH_OPT_periodic_x SPH_PERIODIC_X
 #define SPH_OPT(run, name) ((void)(run), SPH_OPT_##name)
 #else
+#define SPH_SPECIALISED 0
 #define SPH_OPT(run, name) ((run)->opt.name)
 #endif
 

@@ -151,6 +151,16 @@ sph_test(threads_identical LABEL agreement
                  ${SPH_CASES}/Case1/Case1.txt 0.1)
 set_tests_properties(threads_identical PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 
+# compile-time specialisation gives the same results and refuses other cases
+sph_test(specialised_Case1 LABEL agreement
+         COMMAND bash ${SCRIPTS}/specialised.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphsolve-case1> ${SPH_CASES}/Case1/Case1.txt ${SPH_CASES}/Case2/Case2.txt 0.1)
+sph_test(agreement_Case1_specialised LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-case1>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
+                 --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
+                 --dt-new 0.03:0.305)
+
 # legacy-exact mode: the Fortran's files byte for byte
 sph_test(legacy_exact_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
