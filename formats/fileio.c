@@ -119,6 +119,87 @@ static enum sph_status write_temp(const char *path, const char *data, size_t len
     return SPH_OK;
 }
 
+static enum sph_status write_all(int fd, const char *path, const char *data, size_t len,
+                                struct sph_err *err)
+{
+    size_t off = 0;
+    while (off < len) {
+        ssize_t w = write(fd, data + off, len - off);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0)
+            return sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+        off += (size_t)w;
+    }
+    return SPH_OK;
+}
+
+enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct sph_err *err)
+{
+    memset(s, 0, sizeof *s);
+    s->fd = -1;
+    s->path = strdup(path);
+    size_t n = strlen(path);
+    s->tmp = malloc(n + 16);
+    if (!s->path || !s->tmp) {
+        sph_stream_abort(s);
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", path);
+    }
+    const char *slash = strrchr(path, '/');
+    size_t dirlen = slash ? (size_t)(slash - path + 1) : 0;
+    memcpy(s->tmp, path, dirlen);
+    s->tmp[dirlen] = '.';
+    memcpy(s->tmp + dirlen + 1, path + dirlen, n - dirlen);
+    memcpy(s->tmp + n + 1, ".tmpXXXXXX", 11);
+    s->fd = mkstemp(s->tmp);
+    if (s->fd < 0) {
+        enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: cannot create: %s", path, strerror(errno));
+        free(s->tmp);
+        s->tmp = NULL;
+        sph_stream_abort(s);
+        return st;
+    }
+    mode_t um = umask(0);
+    umask(um);
+    (void)fchmod(s->fd, 0666 & ~um);
+    return SPH_OK;
+}
+
+enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,
+                                 struct sph_err *err)
+{
+    return write_all(s->fd, s->path, data, len, err);
+}
+
+enum sph_status sph_stream_commit(struct sph_stream *s, struct sph_err *err)
+{
+    enum sph_status st = SPH_OK;
+    if (close(s->fd) != 0)
+        st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", s->path, strerror(errno));
+    s->fd = -1;
+    if (!st && rename(s->tmp, s->path) != 0)
+        st = sph_fail(err, SPH_EFAIL, "%s: cannot rename %s: %s", s->path, s->tmp, strerror(errno));
+    if (st)
+        unlink(s->tmp);
+    free(s->tmp);
+    free(s->path);
+    s->tmp = s->path = NULL;
+    return st;
+}
+
+void sph_stream_abort(struct sph_stream *s)
+{
+    if (s->fd >= 0) {
+        close(s->fd);
+        s->fd = -1;
+    }
+    if (s->tmp)
+        unlink(s->tmp);
+    free(s->tmp);
+    free(s->path);
+    s->tmp = s->path = NULL;
+}
+
 enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t len,
                                       struct sph_err *err)
 {

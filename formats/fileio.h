@@ -19,6 +19,18 @@ enum sph_status sph_read_stream(void *fp, const char *name, char **data, size_t 
 enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t len,
                                       struct sph_err *err);
 
+/* A file written in pieces under a temporary name, renamed by
+ * sph_stream_commit; sph_stream_abort removes it. */
+struct sph_stream {
+    int fd;
+    char *path, *tmp;
+};
+enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct sph_err *err);
+enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,
+                                 struct sph_err *err);
+enum sph_status sph_stream_commit(struct sph_stream *s, struct sph_err *err);
+void sph_stream_abort(struct sph_stream *s);
+
 /* A set of files produced together: nothing reaches its final name until
  * every file of the set has been written completely. */
 struct outfile {

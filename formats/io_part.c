@@ -15,8 +15,14 @@ const struct io_part_column io_part_columns[IO_PART_NCOL] = {
 void io_part_write(struct strbuf *sb, size_t n, const struct io_col cols[IO_PART_NCOL],
                    const int *slot)
 {
-    sb_reserve(sb, n * (16 * IO_PART_NCOL + 1));
-    for (size_t k = 0; k < n; k++) {
+    io_part_write_rows(sb, 0, n, cols, slot);
+}
+
+void io_part_write_rows(struct strbuf *sb, size_t k0, size_t k1,
+                        const struct io_col cols[IO_PART_NCOL], const int *slot)
+{
+    sb_reserve(sb, (k1 - k0) * (16 * IO_PART_NCOL + 1));
+    for (size_t k = k0; k < k1; k++) {
         size_t i = slot ? (size_t)slot[k] : k;
         for (int c = 0; c < IO_PART_NCOL; c++)
             ftn_e(sb, cols[c].d ? cols[c].d[i] : (double)cols[c].f[i], 16, 8);

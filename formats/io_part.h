@@ -31,6 +31,9 @@ struct io_part {
 /* Row k holds element slot[k] of each column (slot NULL: element k). */
 void io_part_write(struct strbuf *sb, size_t n, const struct io_col cols[IO_PART_NCOL],
                    const int *slot);
+/* Rows [k0, k1) only, for writing a large file in pieces. */
+void io_part_write_rows(struct strbuf *sb, size_t k0, size_t k1,
+                        const struct io_col cols[IO_PART_NCOL], const int *slot);
 /* Reads particle rows. expect_n < 0 reads every line; otherwise exactly
  * expect_n rows must be present (extra lines are an error too).
  * f32_mask: bit c set = column c is REAL(4). */

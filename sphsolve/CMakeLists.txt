@@ -83,3 +83,11 @@ endif()
 add_executable(sphcompare sphcompare.c)
 target_link_libraries(sphcompare PRIVATE sphformats sphversion m)
 install(TARGETS sphcompare)
+
+# sphrun: generate, build specialised (cached), run
+set(SPHGEN $<TARGET_FILE:sphgen>)
+set(SPHSOLVE $<TARGET_FILE:sphsolve>)
+configure_file(sphrun.in ${CMAKE_CURRENT_BINARY_DIR}/sphrun.configured @ONLY)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/sphrun INPUT ${CMAKE_CURRENT_BINARY_DIR}/sphrun.configured
+     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ
+                      WORLD_EXECUTE)

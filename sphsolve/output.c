@@ -122,11 +122,33 @@ enum sph_status output_particles(struct sph_run *run, const char *name, const sp
     cols[PART_P] = (struct io_col){.d = p};
     cols[PART_M] = (struct io_col){.d = pp->m};
 #endif
+    /* formatted a block of rows at a time, so a large run needs no
+     * file-sized buffer */
+    char *path = sph_path_join(run->dir, name);
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    struct sph_stream out;
+    enum sph_status st = sph_stream_open(&out, path, err);
+    free(path);
+    if (st)
+        return st;
     struct strbuf sb;
     sb_init(&sb);
-    io_part_write(&sb, pp->n, cols, pp->slot);
-    enum sph_status st = write_whole(run, name, &sb, err);
+    const size_t block = 8192;
+    for (size_t k = 0; k < pp->n && !st; k += block) {
+        sb_clear(&sb);
+        io_part_write_rows(&sb, k, k + block < pp->n ? k + block : pp->n, cols, pp->slot);
+        st = sb.oom ? sph_fail(err, SPH_EFAIL, "%s: out of memory", name)
+                    : sph_stream_write(&out, sb.data, sb.len, err);
+    }
     sb_free(&sb);
+    if (st) {
+        sph_stream_abort(&out);
+        return st;
+    }
+    st = sph_stream_commit(&out, err);
+    if (!st)
+        remember(run, name);
     return st;
 }
 

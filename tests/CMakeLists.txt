@@ -161,6 +161,10 @@ sph_test(agreement_Case1_specialised LABEL agreement
                  --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
                  --dt-new 0.03:0.305)
 
+sph_test(sphrun LABEL agreement
+         COMMAND bash ${SCRIPTS}/sphrun.sh ${CMAKE_BINARY_DIR}/sphrun
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/hydrostatic_tank.txt)
+
 # legacy-exact mode: the Fortran's files byte for byte
 sph_test(legacy_exact_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>

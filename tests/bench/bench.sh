@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Benchmark of sphsolve (not part of the test suite).
+#
+#   tests/bench/bench.sh [--build DIR] [--solver NAME] [--threads "1 2"] [--repeat N]
+#                        [--sizes "50k 500k 2M"] [--no-case1] [--legacy PATH]
+#
+# Case1 (the demo dam break, 5 123 particles) to t = 3 s, and the same dam
+# break at a finer spacing (about 50 k, 500 k and 2 M particles) for a short
+# physical time. Per run: wall time (median of --repeat runs), steps,
+# particle-steps per second, ns per particle-step, threads, peak RSS and
+# bytes per particle. With --legacy PATH, the legacy SPHYSICS_2D binary runs
+# on the same generator output in the same invocation and Case1 gets the
+# ratio. Quote medians: shared machines are noisy.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+src=$(cd "$here/../.." && pwd)
+build="$src/build" solver=sphsolve threads="1 2" repeat=3 sizes="50k 500k 2M" case1=1 legacy=""
+while [ $# -gt 0 ]; do
+    case $1 in
+    --build) build=$(cd "$2" && pwd); shift ;;
+    --solver) solver=$2; shift ;;
+    --threads) threads=$2; shift ;;
+    --repeat) repeat=$2; shift ;;
+    --sizes) sizes=$2; shift ;;
+    --no-case1) case1=0 ;;
+    --legacy) legacy=$(realpath "$2"); shift ;;
+    -h | --help) sed -n '2,15p' "$0"; exit 0 ;;
+    *) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
+    esac
+    shift
+done
+sphgen="$build/sphgen/sphgen" sphsolve="$build/sphsolve/$solver"
+[ -x "$sphgen" ] && [ -x "$sphsolve" ] || { echo "bench.sh: build first (no $sphsolve)" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+# run_case NAME DIR THREADS -> one table row
+run_case() {
+    local name=$1 dir=$2 t=$3 times=() rss=0 steps=0 np
+    np=$(sed -n 26p "$dir/INDAT" | tr -d ' ')
+    for ((r = 1; r <= repeat; r++)); do
+        rm -rf "$work/run" && cp -r "$dir" "$work/run"
+        /usr/bin/time -f "%e %M" -o "$work/time" "$sphsolve" -t "$t" "$work/run" > "$work/log"
+        read -r wall kb < "$work/time"
+        times+=("$wall")
+        [ "$kb" -gt "$rss" ] && rss=$kb
+        steps=$(grep -oE '^done: [0-9]+ steps' "$work/log" | awk '{print $2}')
+    done
+    local med
+    med=$(printf '%s\n' "${times[@]}" | median)
+    awk -v n="$name" -v np="$np" -v s="$steps" -v w="$med" -v t="$t" -v kb="$rss" -v all="${times[*]}" 'BEGIN {
+        ps = np * s / w
+        printf "| %s | %d | %d | %d | %.1f | %.3g | %.0f | %.1f | %.0f | %s |\n", n, np, t, s, w, ps, 1e9 / ps, kb / 1024, kb * 1024 / np, all }'
+}
+
+header() {
+    echo "| case | particles | threads | steps | wall s (median) | particle-steps/s | ns per particle-step | peak RSS MB | bytes/particle | all runs (s) |"
+    echo "|---|---|---|---|---|---|---|---|---|---|"
+}
+
+echo "sphsolve: $("$sphsolve" --version)"
+echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores, $(free -g | awk '/Mem/ {print $2}') GB"
+echo
+header
+if [ $case1 -eq 1 ]; then
+    mkdir -p "$work/case1"
+    (cd "$work/case1" && "$sphgen" -q "$src/cases/Case1/Case1.txt")
+    for t in $threads; do run_case "Case1, t = 3 s" "$work/case1" "$t"; done
+    if [ -n "$legacy" ]; then
+        ltimes=()
+        for ((r = 1; r <= repeat; r++)); do
+            rm -rf "$work/legacy" && cp -r "$work/case1" "$work/legacy"
+            (cd "$work/legacy" && /usr/bin/time -f "%e" -o "$work/ltime" "$legacy" > /dev/null)
+            ltimes+=("$(cat "$work/ltime")")
+        done
+        lmed=$(printf '%s\n' "${ltimes[@]}" | median)
+        echo
+        echo "legacy SPHYSICS_2D on the same IPART: median ${lmed} s (runs: ${ltimes[*]})"
+    fi
+fi
+# the dam break at finer spacings: dx for the target size, a few tens of steps
+for size in $sizes; do
+    case $size in
+    50k) dx=0.0096 ;; 500k) dx=0.003 ;; 2M) dx=0.0015 ;;
+    *) echo "bench.sh: size $size: expected 50k, 500k or 2M" >&2; exit 2 ;;
+    esac
+    d="$work/dam_$size"
+    mkdir -p "$d"
+    # same geometry; the first, fixed dt and tmax scale with the spacing
+    awk -v dx="$dx" 'NR == 18 { printf "%s,%s  spacing\n", dx, dx; next }
+                     NR == 31 { printf "%.6g,%.6g  tmax, out\n", 0.15 * dx, 0.15 * dx; next }
+                     NR == 34 { printf "%.6g,1  dt\n", 0.004 * dx; next } { print }' \
+        "$src/cases/Case1/Case1.txt" > "$d/case.txt"
+    (cd "$d" && "$sphgen" -q case.txt)
+    for t in $threads; do run_case "dam break dx = $dx" "$d" "$t"; done
+done
