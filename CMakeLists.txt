@@ -15,7 +15,23 @@ option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 # -ffp-contract=off: no fused multiply-add, so results match the legacy
 # single-rounding arithmetic on every target (GENERATOR_SPEC.md §1.2).
-add_compile_options(-Wall -Wextra -Wundef -Wshadow -Wstrict-prototypes -ffp-contract=off)
+# -fno-math-errno: sqrt need not set errno (nothing reads it), so the pair
+# pass can use the vector square root; the results are the same.
+add_compile_options(-Wall -Wextra -Wundef -Wshadow -Wstrict-prototypes -ffp-contract=off
+                    -fno-math-errno)
+# The pair pass is vectorised (pair_batch.h); the host's vector width makes
+# it about 1.2x faster than baseline x86-64 SSE2, with identical results
+# (IEEE square root and division are correctly rounded at any width, and
+# no fused multiply-add is allowed). Turn off to build binaries for other
+# machines.
+option(SPH_NATIVE "Compile for the host CPU's instruction set (-march=native)" ON)
+if(SPH_NATIVE)
+  include(CheckCCompilerFlag)
+  check_c_compiler_flag(-march=native SPH_HAVE_MARCH_NATIVE)
+  if(SPH_HAVE_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 if(SPH_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -23,6 +23,10 @@
  *   SWEEP_CTX_TYPE, SWEEP_CTX_INIT(run, c), SWEEP_CTX_MERGE(run, ctx, c): a
  *     per-thread context (e.g. a running maximum), created per thread and
  *     merged into ctx; without them every thread gets ctx itself.
+ * or, instead of SWEEP_PAIR, the batched form (pair_batch.h):
+ *   SWEEP_BATCH(run, ctx, b)   runs and empties the batch b of found pairs
+ *   SWEEP_BATCH_OF(ctx)        the batch of a context (the context type is
+ *                              then required; every thread has its own)
  * It is included once per pair body (force sweep per kernel, filters). */
 
 #include "run.h"
@@ -37,11 +41,63 @@
 #define SWEEP_CTX_DEFAULT
 #endif
 
+/* the default build's batched sweeps visit the pairs in strips (below) */
+#if defined(SWEEP_BATCH) && !SPH_LEGACY_EXACT
+#define SWEEP_STRIPS
+#endif
+
+#ifdef SWEEP_BATCH
+#include "pair_batch.h"
+#define SWEEP_DRAIN(run, ctx)                                                                     \
+    do {                                                                                          \
+        if (SWEEP_BATCH_OF(ctx)->n > 0)                                                           \
+            SWEEP_BATCH(run, ctx, SWEEP_BATCH_OF(ctx));                                           \
+    } while (0)
+#else
+#define SWEEP_DRAIN(run, ctx) ((void)0)
+#endif
+
 #define SWEEP_CAT2(a, b) a##b
 #define SWEEP_CAT(a, b) SWEEP_CAT2(a, b)
 #define SWEEP_ROW SWEEP_CAT(SWEEP_NAME, _row)
 #define SWEEP_SELF SWEEP_CAT(SWEEP_NAME, _self)
 
+#ifdef SWEEP_BATCH
+/* append the pairs of i (at xi_, zi_) with the candidates lb_[j0 .. j1)
+ * closer than 2h to the batch: every candidate is written, the count only
+ * advances for the accepted ones, so there is no branch to mispredict */
+#define SWEEP_FIND(i, lb_, j0, j1)                                                                \
+    do {                                                                                          \
+        struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);                                              \
+        for (int jc_ = (j0); jc_ < (j1); jc_ += SPH_BATCH_CAP) {                                  \
+            const int je_ = (j1) - jc_ < SPH_BATCH_CAP ? (j1) : jc_ + SPH_BATCH_CAP;              \
+            if (b_->n + (je_ - jc_) > SPH_BATCH_CAP)                                              \
+                SWEEP_BATCH(run, ctx, b_);                                                        \
+            int n_ = b_->n;                                                                       \
+            for (int jj_ = jc_; jj_ < je_; jj_++) {                                               \
+                const int j = (lb_)[jj_];                                                         \
+                const sph_pos drx = xi_ - x[j], drz = zi_ - z[j];                                 \
+                const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                           \
+                b_->i[n_] = (i);                                                                  \
+                b_->j[n_] = j;                                                                    \
+                n_ += (rr2 < fourh2) & (rr2 > R(1.e-18));                                         \
+            }                                                                                     \
+            b_->n = n_;                                                                           \
+        }                                                                                         \
+    } while (0)
+/* all pairs between the kind-k1 list of cell a and the kind-k2 list of cell b */
+#define SWEEP_CELLS(a, b, k1, k2)                                                                 \
+    do {                                                                                          \
+        const int *la_ = c->list[k1] + c->start[k1][a], *lb_ = c->list[k2] + c->start[k2][b];     \
+        const int na_ = c->start[k1][(a) + 1] - c->start[k1][a];                                  \
+        const int nb_ = c->start[k2][(b) + 1] - c->start[k2][b];                                  \
+        for (int ii_ = 0; ii_ < na_; ii_++) {                                                     \
+            const int i = la_[ii_];                                                               \
+            const sph_pos xi_ = x[i], zi_ = z[i];                                                 \
+            SWEEP_FIND(i, lb_, 0, nb_);                                                           \
+        }                                                                                         \
+    } while (0)
+#else
 /* all pairs between the kind-k1 list of cell a and the kind-k2 list of cell b */
 #define SWEEP_CELLS(a, b, k1, k2)                                                                 \
     do {                                                                                          \
@@ -62,7 +118,9 @@
             SWEEP_I_END(run, ctx, i);                                                             \
         }                                                                                         \
     } while (0)
+#endif
 
+#ifndef SWEEP_STRIPS
 /* origin cell a against neighbour b: the other kinds, boundary lists first */
 #define SWEEP_NEIGHBOUR(a, b, k1)                                                                 \
     do {                                                                                          \
@@ -114,6 +172,13 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
         return;
     }
     const int *la = c->list[k1] + st[j1];
+#ifdef SWEEP_BATCH
+    for (int ii = 0; ii < na; ii++) {
+        const int i = la[ii];
+        const sph_pos xi_ = x[i], zi_ = z[i];
+        SWEEP_FIND(i, la, ii + 1, na);
+    }
+#else
     for (int ii = 0; ii < na; ii++) {
         const int i = la[ii];
         const sph_pos xi = x[i], zi = z[i];
@@ -127,7 +192,51 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
         }
         SWEEP_I_END(run, ctx, i);
     }
+#endif
 }
+
+#endif
+
+#ifdef SWEEP_STRIPS
+/* Row lz in the default build's batched order. The same pairs as the
+ * legacy order, fewer and longer candidate loops: for each particle i of
+ * the row (boundary particles first), its candidates of each kind lie in
+ * two contiguous stretches of that kind's cell list, the rest of its own
+ * cell with the East cell, and the three cells above (North-West, North,
+ * North-East). A row writes only into itself and the row above. */
+static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int lz)
+{
+    const struct sph_cells *c = &run->cells;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    const sph_real fourh2 = run->par.fourh2;
+    const int ncx = c->ncx, up = lz + 1 < c->ncz;
+    for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
+        const int *st1 = c->start[k1], *l1 = c->list[k1];
+        for (int lx = 0; lx < ncx; lx++) {
+            const int a = lx + lz * ncx;
+            if (st1[a + 1] == st1[a])
+                continue;
+            const int east = lx + 1 < ncx ? a + 1 : a; /* last cell of this row's stretch */
+            const int nw = lx > 0 ? a + ncx - 1 : a + ncx, ne = east + ncx;
+            for (int ii = st1[a]; ii < st1[a + 1]; ii++) {
+                const int i = l1[ii];
+                const sph_pos xi_ = x[i], zi_ = z[i];
+                for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : KIND_BOUNDARY; k2 <= KIND_FLUID;
+                     k2++) {
+                    const int *st2 = c->start[k2], *l2 = c->list[k2];
+                    /* in i's own cell: the same kind after i; for a boundary
+                     * i every fluid particle; for a fluid i no boundary
+                     * particle (they were paired from the boundary side) */
+                    const int j0 = k2 == k1 ? ii + 1 : k1 == KIND_BOUNDARY ? st2[a] : st2[a + 1];
+                    SWEEP_FIND(i, l2, j0, st2[east + 1]);
+                    if (up)
+                        SWEEP_FIND(i, l2, st2[nw], st2[ne + 1]);
+                }
+            }
+        }
+    }
+}
+#endif
 
 static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 {
@@ -139,6 +248,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         for (int j1 = 0; j1 < nct; j1++)
             SWEEP_SELF(run, ctx, k1, j1);
     }
+    SWEEP_DRAIN(run, ctx);
 #else
 #pragma omp parallel
     {
@@ -149,16 +259,33 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_INIT(run, &local);
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
+#ifdef SWEEP_STRIPS
+        (void)nct;
+        for (int parity = 0; parity < 2; parity++) {
+#pragma omp for schedule(dynamic, 1) nowait
+            for (int lz = parity; lz < ncz; lz += 2)
+                SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, lz);
+            SWEEP_DRAIN(run, tctx);
+#pragma omp barrier
+        }
+#else
         for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
+            /* each phase's sums are complete (batches drained) before the
+             * barrier lets the next phase add to the same particles */
             for (int parity = 0; parity < 2; parity++) {
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, 1) nowait
                 for (int lz = parity; lz < ncz; lz += 2)
                     SWEEP_ROW(run, tctx, k1, lz);
+                SWEEP_DRAIN(run, tctx);
+#pragma omp barrier
             }
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(dynamic, 16) nowait
             for (int j1 = 0; j1 < nct; j1++)
                 SWEEP_SELF(run, tctx, k1, j1);
+            SWEEP_DRAIN(run, tctx);
+#pragma omp barrier
         }
+#endif
 #ifndef SWEEP_CTX_DEFAULT
 #pragma omp critical
         SWEEP_CTX_MERGE(run, ctx, &local);
@@ -168,6 +295,9 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 }
 
 #undef SWEEP_CELLS
+#undef SWEEP_STRIPS
+#undef SWEEP_FIND
+#undef SWEEP_DRAIN
 #undef SWEEP_NEIGHBOUR
 #undef SWEEP_ROW
 #undef SWEEP_SELF

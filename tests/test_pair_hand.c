@@ -35,8 +35,15 @@ int main(void)
     const sph_real frx = (sph_real)-4.57e-2, frz = (sph_real)4.57e-2, wab = (sph_real)0.05;
     struct pair_acc acc;
     pair_acc_load(p, 0, &acc);
-    sph_real vdt = 0;
-    pair_dynamic(&run, &vdt, &acc, 0, 1, drx, drz, (sph_real)(drx * drx + drz * drz), wab, frx, frz);
+    sph_real in[PAIR_INPUTS], ti[PAIR_TERMS], tj[PAIR_TERMS];
+    const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+    pair_dynamic_gather(p, run.par.tensile, 0, 1, in, 1);
+    const sph_real vdt =
+        pair_dynamic_terms(&run.par, run.par.tensile, drx, drz, rr2, wab, frx, frz, in, ti, tj, 1);
+    CHECK(vdt > 0);
+    CHECK_NEAR(ti[TERM_AX_V], 0, 0); /* receding: no artificial viscosity */
+    pair_dynamic_add_i(&acc, ti, 1);
+    pair_dynamic_add_j(p, 1, tj, 1);
     pair_acc_store(p, 0, &acc);
     printf("a_i = (%.4f, %.4f), a_j = (%.4f, %.4f)\n", (double)p->ax[0], (double)p->az[0],
            (double)p->ax[1], (double)p->az[1]);

@@ -13,19 +13,7 @@
 #include "../run.h"
 #include "../viscosity/viscosity_artificial.h"
 
-/* Monaghan (2000) tensile-instability term R (W/W(dp))^4 */
-SPH_PAIR_FN sph_real tensile_term(const struct sph_run *run, int i, int j, sph_real wab)
-{
-    const struct sph_particles *p = &run->p;
-    sph_real fab = wab * run->par.od_wdeltap;
-    fab = fab * fab;
-    fab = fab * fab;
-    sph_real ra = p->p[i] > 0 ? R(0.01) * p->pr[i] : R(0.2) * r_fabs(p->pr[i]);
-    sph_real rb = p->p[j] > 0 ? R(0.01) * p->pr[j] : R(0.2) * r_fabs(p->pr[j]);
-    return (ra + rb) * fab;
-}
-
-/* particle i's sums, kept in registers over a row of pairs */
+/* particle i's sums, kept in registers over a run of its pairs */
 struct pair_acc {
     sph_real ax, az, ar, ate, ux, wx;
 };
@@ -45,59 +33,137 @@ static inline void pair_acc_store(struct sph_particles *p, int i, const struct p
     p->wx[i] = a->wx;
 }
 
-/* visc_dt: the running max of v.r/(r^2 + eta^2) for the time step */
-SPH_PAIR_FN void pair_dynamic(struct sph_run *run, sph_real *visc_dt, struct pair_acc *ai, int i,
-                              int j, sph_pos drx, sph_pos drz, sph_real rr2, sph_real wab,
-                              sph_real frx, sph_real frz)
-{
-    struct sph_particles *p = &run->p;
-    const struct sph_params *k = &run->par;
-    sph_real *restrict ax = p->ax, *restrict az = p->az;
-    const sph_real *m = p->m;
+/* The terms one pair adds to one particle's sums: the pressure and the
+ * viscous parts of the acceleration are added one after the other, as the
+ * legacy does (merging them would change the rounding). */
+enum {
+    TERM_AX_P, /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) frx */
+    TERM_AZ_P,
+    TERM_AX_V, /* m_other Pi_ij frx */
+    TERM_AZ_V,
+    TERM_TE,   /* m_other (P + Pi) v_ij . grad W / 2 */
+    TERM_RHO,  /* m_other v_ij . grad W */
+    TERM_UX,   /* XSPH: (u_i - u_j) m_other W / rhobar */
+    TERM_WX,
+    PAIR_TERMS
+};
 
-    const sph_real dux = p->u[i] - p->u[j];
-    const sph_real duz = p->w[i] - p->w[j];
-    const sph_real robar = R(0.5) * (p->rho[i] + p->rho[j]);
-    const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
-    const sph_real cbar = R(0.5) * (p->cs[i] + p->cs[j]);
+/* What pass 1 needs of the two particles of a pair, gathered once per
+ * pair (pair_dynamic_gather) so that pass 1 reads consecutive memory. */
+enum {
+    IN_DUX,     /* u_i - u_j */
+    IN_DUZ,     /* w_i - w_j */
+    IN_RHO_SUM, /* rho_i + rho_j */
+    IN_CS_SUM,  /* c_i + c_j */
+    IN_PR_SUM,  /* P_i/rho_i^2 + P_j/rho_j^2 */
+    IN_TENSILE, /* R_i + R_j of the tensile correction (kernels that use it) */
+    IN_MI,
+    IN_MJ,
+    PAIR_INPUTS
+};
+
+/* Monaghan (2000) tensile correction: R_i = 0.01 P_i/rho_i^2 under
+ * positive pressure, 0.2 |P_i|/rho_i^2 under negative pressure */
+SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
+{
+    return p->p[i] > 0 ? R(0.01) * p->pr[i] : R(0.2) * r_fabs(p->pr[i]);
+}
+
+/* Pass 1a: pair (i, j)'s inputs to in[IN_* x stride]. tensile is the
+ * kernel's run->par.tensile, passed as a constant. */
+SPH_PAIR_FN void pair_dynamic_gather(const struct sph_particles *p, int tensile, int i, int j,
+                                     sph_real *in, int stride)
+{
+    in[IN_DUX * stride] = p->u[i] - p->u[j];
+    in[IN_DUZ * stride] = p->w[i] - p->w[j];
+    in[IN_RHO_SUM * stride] = p->rho[i] + p->rho[j];
+    in[IN_CS_SUM * stride] = p->cs[i] + p->cs[j];
+    in[IN_PR_SUM * stride] = p->pr[i] + p->pr[j];
+    in[IN_TENSILE * stride] = tensile ? tensile_r(p, i) + tensile_r(p, j) : R(0.0);
+    in[IN_MI * stride] = p->m[i];
+    in[IN_MJ * stride] = p->m[j];
+}
+
+/* Pass 1b: everything about a pair that does not depend on the sums, from
+ * its separation, its kernel values (wab, frx, frz) and its inputs. Pure
+ * arithmetic: the batch runs it vectorised. Writes i's terms to
+ * ti[TERM_* x stride] and j's to tj[TERM_* x stride]; returns
+ * v.r/(r^2 + eta^2) of a receding pair for the time step (0 for
+ * approaching pairs: they cannot raise the maximum, which starts at 0). */
+SPH_PAIR_FN sph_real pair_dynamic_terms(const struct sph_params *k, int tensile, sph_pos drx,
+                                        sph_pos drz, sph_real rr2, sph_real wab, sph_real frx,
+                                        sph_real frz, const sph_real *in, sph_real *ti,
+                                        sph_real *tj, int stride)
+{
+    const sph_real dux = in[IN_DUX * stride], duz = in[IN_DUZ * stride];
+    const sph_real mi = in[IN_MI * stride], mj = in[IN_MJ * stride];
+    const sph_real robar = R(0.5) * in[IN_RHO_SUM * stride];
+    const sph_real one_over_rhobar = R(2.0) / in[IN_RHO_SUM * stride];
+    const sph_real cbar = R(0.5) * in[IN_CS_SUM * stride];
     const sph_real dot = (sph_real)(drx * dux + drz * duz);
 
-    /* approaching pairs (dot <= 0) cannot raise the maximum, which starts
-     * at 0: the division is skipped, the result is the same */
-    if (dot > 0)
-        *visc_dt = r_max(dot / (rr2 + k->eta2), *visc_dt);
-
-    sph_real p_v = p->pr[i] + p->pr[j];
-    if (k->tensile)
-        p_v = p_v + tensile_term(run, i, j, wab);
-
-    ai->ax = ai->ax - m[j] * p_v * frx;
-    ai->az = ai->az - m[j] * p_v * frz;
-    ax[j] = ax[j] + m[i] * p_v * frx;
-    az[j] = az[j] + m[i] * p_v * frz;
+    sph_real p_v = in[IN_PR_SUM * stride];
+    if (tensile) {
+        /* R (W/W(dp))^4 */
+        sph_real fab = wab * k->od_wdeltap;
+        fab = fab * fab;
+        fab = fab * fab;
+        p_v = p_v + in[IN_TENSILE * stride] * fab;
+    }
+    ti[TERM_AX_P * stride] = mj * p_v * frx;
+    ti[TERM_AZ_P * stride] = mj * p_v * frz;
+    tj[TERM_AX_P * stride] = mi * p_v * frx;
+    tj[TERM_AZ_P * stride] = mi * p_v * frz;
 
     const sph_real pi_visc = viscosity_artificial(k, dot, rr2, cbar, robar);
-    ai->ax = ai->ax - m[j] * pi_visc * frx;
-    ai->az = ai->az - m[j] * pi_visc * frz;
-    ax[j] = ax[j] + m[i] * pi_visc * frx;
-    az[j] = az[j] + m[i] * pi_visc * frz;
+    ti[TERM_AX_V * stride] = mj * pi_visc * frx;
+    ti[TERM_AZ_V * stride] = mj * pi_visc * frz;
+    tj[TERM_AX_V * stride] = mi * pi_visc * frx;
+    tj[TERM_AZ_V * stride] = mi * pi_visc * frz;
 
     const sph_real vgrad = frx * dux + frz * duz;
     const sph_real term2 = R(0.5) * pi_visc * vgrad;
     const sph_real term1 = R(0.5) * p_v * vgrad;
-    ai->ate = ai->ate + m[j] * (term1 + term2);
-    p->ate[j] = p->ate[j] + m[i] * (term1 + term2);
+    ti[TERM_TE * stride] = mj * (term1 + term2);
+    tj[TERM_TE * stride] = mi * (term1 + term2);
 
     const sph_real dot2 = dux * frx + duz * frz;
-    ai->ar = ai->ar + m[j] * dot2;
-    p->ar[j] = p->ar[j] + m[i] * dot2;
+    ti[TERM_RHO * stride] = mj * dot2;
+    tj[TERM_RHO * stride] = mi * dot2;
 
-    const sph_real sj = m[j] * wab * one_over_rhobar;
-    ai->ux = ai->ux - dux * sj;
-    ai->wx = ai->wx - duz * sj;
-    const sph_real si = m[i] * wab * one_over_rhobar;
-    p->ux[j] = p->ux[j] + dux * si;
-    p->wx[j] = p->wx[j] + duz * si;
+    const sph_real sj = mj * wab * one_over_rhobar;
+    ti[TERM_UX * stride] = dux * sj;
+    ti[TERM_WX * stride] = duz * sj;
+    const sph_real si = mi * wab * one_over_rhobar;
+    tj[TERM_UX * stride] = dux * si;
+    tj[TERM_WX * stride] = duz * si;
+
+    const sph_real vdt = dot / (rr2 + k->eta2);
+    return dot > 0 ? vdt : R(0.0);
+}
+
+/* Pass 2: the terms of a pair added to i's sums (in *ai) ... */
+SPH_PAIR_FN void pair_dynamic_add_i(struct pair_acc *ai, const sph_real *ti, int stride)
+{
+    ai->ax = ai->ax - ti[TERM_AX_P * stride];
+    ai->az = ai->az - ti[TERM_AZ_P * stride];
+    ai->ax = ai->ax - ti[TERM_AX_V * stride];
+    ai->az = ai->az - ti[TERM_AZ_V * stride];
+    ai->ate = ai->ate + ti[TERM_TE * stride];
+    ai->ar = ai->ar + ti[TERM_RHO * stride];
+    ai->ux = ai->ux - ti[TERM_UX * stride];
+    ai->wx = ai->wx - ti[TERM_WX * stride];
+}
+
+/* ... and to j's sums, in memory */
+SPH_PAIR_FN void pair_dynamic_add_j(struct sph_particles *p, int j, const sph_real *tj, int stride)
+{
+    p->ax[j] = p->ax[j] + tj[TERM_AX_P * stride] + tj[TERM_AX_V * stride];
+    p->az[j] = p->az[j] + tj[TERM_AZ_P * stride] + tj[TERM_AZ_V * stride];
+    p->ate[j] = p->ate[j] + tj[TERM_TE * stride];
+    p->ar[j] = p->ar[j] + tj[TERM_RHO * stride];
+    p->ux[j] = p->ux[j] + tj[TERM_UX * stride];
+    p->wx[j] = p->wx[j] + tj[TERM_WX * stride];
 }
 
 #endif

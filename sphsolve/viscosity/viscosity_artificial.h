@@ -10,11 +10,11 @@
 SPH_PAIR_FN sph_real viscosity_artificial(const struct sph_params *k, sph_real dot,
                                             sph_real rr2, sph_real cbar, sph_real robar)
 {
-    if (dot <= R(0.0)) {
-        sph_real amubar = k->h * dot / (rr2 + k->eta2);
-        return -(k->viscos_val * cbar * amubar / robar);
-    }
-    return R(0.0);
+    /* evaluated for every pair, then selected: the pair pass is vectorised
+     * and a branch would stop it */
+    const sph_real amubar = k->h * dot / (rr2 + k->eta2);
+    const sph_real pi = -(k->viscos_val * cbar * amubar / robar);
+    return dot <= R(0.0) ? pi : R(0.0);
 }
 
 #endif

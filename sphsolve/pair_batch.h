@@ -1,0 +1,44 @@
+/* A batch of interacting pairs (SOLVER_SPEC.md §4.2 order preserved).
+ *
+ * The sweep does not evaluate a pair where it finds it: it appends the
+ * pairs closer than 2h to a batch (without a branch on the distance), and
+ * when the batch is full, or the sweep reaches a point where other threads
+ * must see its sums, it runs the batch in two passes:
+ *  1. the costly, independent part of every pair over the whole batch: it
+ *     reads the particle state, which the sweep does not change. First the
+ *     particles' values are gathered pair by pair into consecutive arrays
+ *     (1a), then the arithmetic (separation, square root, divisions,
+ *     kernel, viscosity) runs vectorised over them (1b);
+ *  2. the accumulation into both particles' sums, one pair after the other
+ *     in the order the sweep found them.
+ * Each sum therefore receives exactly the terms, in exactly the order, of a
+ * pair-by-pair sweep: batching changes the speed, not the result. */
+#ifndef SPH_PAIR_BATCH_H
+#define SPH_PAIR_BATCH_H
+
+#include "sph_real.h"
+
+/* per pair: the inputs pass 1a gathers, and the terms pass 1b writes
+ * for each of the two particles */
+#define SPH_BATCH_INPUTS 8
+#define SPH_BATCH_TERMS 8
+
+/* 128 pairs: 27 KB, which stays in the first-level cache together with the
+ * particles a row of cells touches */
+#define SPH_BATCH_CAP 128
+/* rows of the per-term arrays are padded off a power of two, so that a
+ * pair's terms do not all fall into the same few cache sets */
+#define SPH_BATCH_LD (SPH_BATCH_CAP + 8)
+
+struct pair_batch {
+    int n;
+    _Alignas(64) int i[SPH_BATCH_CAP];
+    _Alignas(64) int j[SPH_BATCH_CAP];
+    _Alignas(64) sph_pos drx[SPH_BATCH_CAP];
+    _Alignas(64) sph_pos drz[SPH_BATCH_CAP];
+    _Alignas(64) sph_real in[SPH_BATCH_INPUTS][SPH_BATCH_LD];
+    _Alignas(64) sph_real ti[SPH_BATCH_TERMS][SPH_BATCH_LD];
+    _Alignas(64) sph_real tj[SPH_BATCH_TERMS][SPH_BATCH_LD];
+};
+
+#endif
