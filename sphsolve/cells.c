@@ -50,9 +50,15 @@ static enum sph_status ensure_list(struct sph_cells *c, int kind, size_t n, stru
     if (n <= c->list_cap[kind])
         return SPH_OK;
     int *l = realloc(c->list[kind], (n ? n : 1) * sizeof *l);
-    if (!l)
+    if (l)
+        c->list[kind] = l;
+    sph_pos *px = l ? realloc(c->cx[kind], (n ? n : 1) * sizeof *px) : NULL;
+    if (px)
+        c->cx[kind] = px;
+    sph_pos *pz = px ? realloc(c->cz[kind], (n ? n : 1) * sizeof *pz) : NULL;
+    if (!pz)
         return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
-    c->list[kind] = l;
+    c->cz[kind] = pz;
     c->list_cap[kind] = n;
     return SPH_OK;
 }
@@ -137,7 +143,8 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
 
 /* Counting sort of particles [i0, i1) into the lists of one kind; the
  * order inside a cell is ascending particle index, as the legacy lists. */
-static void build_kind(struct sph_cells *c, int kind, size_t i0, size_t i1)
+static void build_kind(struct sph_cells *c, const struct sph_particles *p, int kind, size_t i0,
+                       size_t i1)
 {
     int *start = c->start[kind];
     memset(start, 0, ((size_t)c->nct + 1) * sizeof *start);
@@ -156,6 +163,11 @@ static void build_kind(struct sph_cells *c, int kind, size_t i0, size_t i1)
     for (int cc = c->nct; cc > 0; cc--)
         start[cc] = start[cc - 1];
     start[0] = 0;
+    sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
+    for (int e = 0; e < start[c->nct]; e++) {
+        cx[e] = p->x[list[e]];
+        cz[e] = p->z[list[e]];
+    }
 }
 
 #if !SPH_LEGACY_EXACT
@@ -200,7 +212,7 @@ enum sph_status cells_sort_fluid(struct sph_run *run, struct sph_err *err)
 #else
     enum sph_status st = sort_range(run, (size_t)run->par.nb, run->p.n, err);
     if (!st)
-        build_kind(&run->cells, KIND_FLUID, (size_t)run->par.nb, run->p.n);
+        build_kind(&run->cells, &run->p, KIND_FLUID, (size_t)run->par.nb, run->p.n);
     return st;
 #endif
 }
@@ -227,7 +239,7 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
                             run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
                             (double)run->p.x[i], (double)run->p.z[i]);
     }
-    build_kind(c, KIND_FLUID, nb, n);
+    build_kind(c, &run->p, KIND_FLUID, nb, n);
     /* moving boundaries are binned only when something moves */
     for (size_t i = nbf; i < nb; i++) {
         c->cell_of[i] = run->moving_objects ? cell_of_particle(run, i) : -1;
@@ -238,7 +250,7 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
                             run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
                             (double)run->p.x[i], (double)run->p.z[i]);
     }
-    build_kind(c, KIND_BOUNDARY, 0, nb);
+    build_kind(c, &run->p, KIND_BOUNDARY, 0, nb);
     return SPH_OK;
 }
 
@@ -247,6 +259,8 @@ void cells_free(struct sph_cells *c)
     for (int k = 0; k < 2; k++) {
         free(c->start[k]);
         free(c->list[k]);
+        free(c->cx[k]);
+        free(c->cz[k]);
     }
     free(c->cell_of);
     memset(c, 0, sizeof *c);

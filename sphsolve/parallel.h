@@ -11,10 +11,15 @@
 #define SPH_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
 static inline int sph_threads(void) { return omp_get_max_threads(); }
 static inline void sph_set_threads(int n) { omp_set_num_threads(n); }
+/* inside a parallel region: the team's size and this thread's number */
+static inline int sph_thread_count(void) { return omp_get_num_threads(); }
+static inline int sph_thread_num(void) { return omp_get_thread_num(); }
 #else
 #define SPH_PARALLEL_FOR
 static inline int sph_threads(void) { return 1; }
 static inline void sph_set_threads(int n) { (void)n; }
+static inline int sph_thread_count(void) { return 1; }
+static inline int sph_thread_num(void) { return 0; }
 #endif
 
 #endif

@@ -30,6 +30,7 @@
  * It is included once per pair body (force sweep per kernel, filters). */
 
 #include "run.h"
+#include "sweep_band.h"
 
 #ifndef SWEEP_I_BEGIN
 #define SWEEP_I_BEGIN(run, ctx, i) ((void)0)
@@ -48,6 +49,7 @@
 
 #ifdef SWEEP_BATCH
 #include "pair_batch.h"
+#include "pair_search.h"
 #define SWEEP_DRAIN(run, ctx)                                                                     \
     do {                                                                                          \
         if (SWEEP_BATCH_OF(ctx)->n > 0)                                                           \
@@ -198,6 +200,20 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
 #endif
 
 #ifdef SWEEP_STRIPS
+/* the pairs of i with entries [j0, j1) of the kind-k2 lists, appended to
+ * the batch (pair_search.h) */
+#define SWEEP_SEARCH(i, k2, j0, j1)                                                               \
+    do {                                                                                          \
+        struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);                                              \
+        for (int jc_ = (j0); jc_ < (j1); jc_ += SPH_BATCH_CAP) {                                  \
+            const int je_ = (j1) - jc_ < SPH_BATCH_CAP ? (j1) : jc_ + SPH_BATCH_CAP;              \
+            if (b_->n + (je_ - jc_) > SPH_BATCH_CAP)                                              \
+                SWEEP_BATCH(run, ctx, b_);                                                        \
+            b_->n += pair_search_range(c->cx[k2], c->cz[k2], c->list[k2], jc_, je_, xi_, zi_,     \
+                                       fourh2, i, b_->i + b_->n, b_->j + b_->n);                  \
+        }                                                                                         \
+    } while (0)
+
 /* Row lz in the default build's batched order. The same pairs as the
  * legacy order, fewer and longer candidate loops: for each particle i of
  * the row (boundary particles first), its candidates of each kind lie in
@@ -223,14 +239,14 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
                 const sph_pos xi_ = x[i], zi_ = z[i];
                 for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : KIND_BOUNDARY; k2 <= KIND_FLUID;
                      k2++) {
-                    const int *st2 = c->start[k2], *l2 = c->list[k2];
+                    const int *st2 = c->start[k2];
                     /* in i's own cell: the same kind after i; for a boundary
                      * i every fluid particle; for a fluid i no boundary
                      * particle (they were paired from the boundary side) */
                     const int j0 = k2 == k1 ? ii + 1 : k1 == KIND_BOUNDARY ? st2[a] : st2[a + 1];
-                    SWEEP_FIND(i, l2, j0, st2[east + 1]);
+                    SWEEP_SEARCH(i, k2, j0, st2[east + 1]);
                     if (up)
-                        SWEEP_FIND(i, l2, st2[nw], st2[ne + 1]);
+                        SWEEP_SEARCH(i, k2, st2[nw], st2[ne + 1]);
                 }
             }
         }
@@ -260,10 +276,19 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
 #ifdef SWEEP_STRIPS
+        /* Each thread takes a band of consecutive rows, the bands cut so
+         * that each holds about the same number of particles, and runs
+         * its even rows, then (after a barrier) its odd rows. Rows of one
+         * parity never write the same particle, so every particle
+         * receives its terms in an order fixed by the grid alone: the same
+         * for any number of threads. A thread keeps the same part of the
+         * domain, and of the particle memory, from sweep to sweep. */
         (void)nct;
+        (void)ncz;
+        int lz0, lz1;
+        sweep_band(&run->cells, &lz0, &lz1);
         for (int parity = 0; parity < 2; parity++) {
-#pragma omp for schedule(dynamic, 1) nowait
-            for (int lz = parity; lz < ncz; lz += 2)
+            for (int lz = lz0 + ((lz0 & 1) != parity); lz < lz1; lz += 2)
                 SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, lz);
             SWEEP_DRAIN(run, tctx);
 #pragma omp barrier
@@ -296,6 +321,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 
 #undef SWEEP_CELLS
 #undef SWEEP_STRIPS
+#undef SWEEP_SEARCH
 #undef SWEEP_FIND
 #undef SWEEP_DRAIN
 #undef SWEEP_NEIGHBOUR

@@ -1,0 +1,67 @@
+/* The candidate test of the batched sweeps: which particles of a stretch
+ * of one kind's cell list lie closer than 2h to particle i.
+ *
+ * The stretch is contiguous in the list, and cells_refresh keeps the
+ * positions in list order (cells->cx, cz), so the test reads consecutive
+ * memory. The accepted list entries (particle indices) are appended to
+ * the batch as pairs (i, j), in list order. Where the compiler targets
+ * AVX-512 (SPH_NATIVE on a machine that has it) eight candidates are
+ * tested at once; otherwise one by one, without a branch. Both compute
+ * r^2 = dx dx + dz dz exactly as the pair pass does, so they accept the
+ * same pairs. */
+#ifndef SPH_PAIR_SEARCH_H
+#define SPH_PAIR_SEARCH_H
+
+#include "pair_batch.h"
+#include "sph_real.h"
+
+#if defined(__AVX512F__) && defined(__AVX512VL__) && !SPH_SINGLE
+#include <immintrin.h>
+#define SPH_SEARCH_AVX512 1
+#else
+#define SPH_SEARCH_AVX512 0
+#endif
+
+/* Appends the pairs of i with entries [j0, j1) of a list to bi/bj, which
+ * have room for j1 - j0 + SPH_SEARCH_SLACK entries; returns their number. */
+static inline int pair_search_range(const sph_pos *restrict cx, const sph_pos *restrict cz,
+                                    const int *restrict list, int j0, int j1, sph_pos xi,
+                                    sph_pos zi, sph_real fourh2, int i, int *restrict bi,
+                                    int *restrict bj)
+{
+    int n = 0;
+#if SPH_SEARCH_AVX512
+    const __m512d vxi = _mm512_set1_pd(xi), vzi = _mm512_set1_pd(zi);
+    const __m512d vlim = _mm512_set1_pd(fourh2), vmin = _mm512_set1_pd(1.e-18);
+    const __m256i vi = _mm256_set1_epi32(i);
+    for (int jj = j0; jj < j1; jj += 8) {
+        const int left = j1 - jj;
+        const __mmask8 valid = left >= 8 ? (__mmask8)0xff : (__mmask8)((1u << left) - 1);
+        const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(valid, cx + jj));
+        const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(valid, cz + jj));
+        const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+        __mmask8 m = _mm512_mask_cmp_pd_mask(valid, r2, vlim, _CMP_LT_OQ);
+        m = _mm512_mask_cmp_pd_mask(m, r2, vmin, _CMP_GT_OQ);
+        /* compress in a register, then a plain store: the compressing
+         * store to memory is slow on some cores */
+        const __m256i vj = _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
+        _mm256_storeu_si256((__m256i *)(bj + n), vj);
+        _mm256_storeu_si256((__m256i *)(bi + n), vi);
+        n += __builtin_popcount(m);
+    }
+#else
+    for (int jj = j0; jj < j1; jj++) {
+        const sph_pos drx = xi - cx[jj], drz = zi - cz[jj];
+        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+        bi[n] = i;
+        bj[n] = list[jj];
+        n += (rr2 < fourh2) & (rr2 > R(1.e-18));
+    }
+#endif
+    return n;
+}
+
+/* room a call needs beyond j1 - j0 (whole vectors are stored) */
+#define SPH_SEARCH_SLACK 8
+
+#endif
