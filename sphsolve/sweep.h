@@ -30,7 +30,6 @@
  * It is included once per pair body (force sweep per kernel, filters). */
 
 #include "run.h"
-#include "sweep_band.h"
 
 #ifndef SWEEP_I_BEGIN
 #define SWEEP_I_BEGIN(run, ctx, i) ((void)0)
@@ -276,19 +275,16 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
 #ifdef SWEEP_STRIPS
-        /* Each thread takes a band of consecutive rows, the bands cut so
-         * that each holds about the same number of particles, and runs
-         * its even rows, then (after a barrier) its odd rows. Rows of one
-         * parity never write the same particle, so every particle
-         * receives its terms in an order fixed by the grid alone: the same
-         * for any number of threads. A thread keeps the same part of the
-         * domain, and of the particle memory, from sweep to sweep. */
+        /* The even rows, then (after a barrier) the odd rows, handed out
+         * to the threads row by row (rows differ widely in cost, and the
+         * flow moves: dealing them dynamically balances best). Rows of one
+         * parity never write the same particle, so every particle receives
+         * its terms in an order fixed by the grid alone: the same for any
+         * number of threads. */
         (void)nct;
-        (void)ncz;
-        int lz0, lz1;
-        sweep_band(&run->cells, &lz0, &lz1);
         for (int parity = 0; parity < 2; parity++) {
-            for (int lz = lz0 + ((lz0 & 1) != parity); lz < lz1; lz += 2)
+#pragma omp for schedule(dynamic, 1) nowait
+            for (int lz = parity; lz < ncz; lz += 2)
                 SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, lz);
             SWEEP_DRAIN(run, tctx);
 #pragma omp barrier
