@@ -1,5 +1,6 @@
 #include "cells.h"
 
+#include "parallel.h"
 #include "particles.h"
 
 #include <stdlib.h>
@@ -164,6 +165,7 @@ static void build_kind(struct sph_cells *c, const struct sph_particles *p, int k
         start[cc] = start[cc - 1];
     start[0] = 0;
     sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
+    SPH_PARALLEL_FOR
     for (int e = 0; e < start[c->nct]; e++) {
         cx[e] = p->x[list[e]];
         cz[e] = p->z[list[e]];
@@ -226,20 +228,27 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
     if (st)
         return st;
     const size_t n = run->p.n, nb = (size_t)k->nb, nbf = (size_t)k->nbf;
+    /* the first particle (in storage order) outside the grid, if any */
+    size_t outside = n;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) reduction(min : outside)
+#endif
     for (size_t i = nb; i < n; i++) {
-        if (!run->p.flag[i]) {
-            c->cell_of[i] = -1;
-            continue;
-        }
-        c->cell_of[i] = cell_of_particle(run, i);
-        if (c->cell_of[i] < 0)
-            return sph_fail(err, SPH_EFAIL,
-                            "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
-                            "cell grid",
-                            run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
-                            (double)run->p.x[i], (double)run->p.z[i]);
+        c->cell_of[i] = run->p.flag[i] ? cell_of_particle(run, i) : -1;
+        if (run->p.flag[i] && c->cell_of[i] < 0 && i < outside)
+            outside = i;
     }
+    if (outside < n)
+        return sph_fail(err, SPH_EFAIL,
+                        "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
+                        "cell grid",
+                        run->itime + 1, (double)run->time, (size_t)run->p.id[outside] + 1,
+                        (double)run->p.x[outside], (double)run->p.z[outside]);
     build_kind(c, &run->p, KIND_FLUID, nb, n);
+    /* fixed boundaries keep their lists while the grid keeps its size */
+    if (!run->moving_objects && c->boundary_nct == c->nct)
+        return SPH_OK;
+    c->boundary_nct = c->nct;
     /* moving boundaries are binned only when something moves */
     for (size_t i = nbf; i < nb; i++) {
         c->cell_of[i] = run->moving_objects ? cell_of_particle(run, i) : -1;

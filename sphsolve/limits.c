@@ -4,18 +4,35 @@
  * particle upward, and shrinks back to its initial height. */
 #include "cells.h"
 
+/* a fluid particle still in the computation, outside the container */
+static inline int particle_left(const struct sph_run *run, size_t i)
+{
+    const struct sph_particles *p = &run->p;
+    return p->flag[i] == 1 && (p->x[i] > run->xmax_container || p->x[i] < run->xmin_container ||
+                               p->z[i] < run->zmin_container);
+}
+
 void limits_check(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
     struct sph_cells *c = &run->cells;
     const struct sph_params *k = &run->par;
+    /* the highest particle, and whether any has left: in parallel (a
+     * maximum does not depend on the order); the rare removals are then
+     * made in storage order, so their messages are too */
     sph_real zmax = 0;
-    long ncases = 0;
+    int left = 0;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) reduction(max : zmax) reduction(| : left)
+#endif
     for (size_t i = (size_t)k->nb; i < p->n; i++) {
         if (p->z[i] > zmax)
             zmax = (sph_real)p->z[i];
-        if (p->flag[i] == 1 && (p->x[i] > run->xmax_container || p->x[i] < run->xmin_container ||
-                                p->z[i] < run->zmin_container)) {
+        left |= particle_left(run, i);
+    }
+    long ncases = 0;
+    for (size_t i = (size_t)k->nb; left && i < p->n; i++) {
+        if (particle_left(run, i)) {
             if (!run->quiet)
                 fprintf(run->log,
                         "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",

@@ -13,6 +13,7 @@
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
+#include "parallel.h"
 
 static void remember(struct sph_run *run, const char *name)
 {
@@ -132,16 +133,34 @@ enum sph_status output_particles(struct sph_run *run, const char *name, const sp
     free(path);
     if (st)
         return st;
-    struct strbuf sb;
-    sb_init(&sb);
-    const size_t block = 8192;
-    for (size_t k = 0; k < pp->n && !st; k += block) {
-        sb_clear(&sb);
-        io_part_write_rows(&sb, k, k + block < pp->n ? k + block : pp->n, cols, pp->slot);
-        st = sb.oom ? sph_fail(err, SPH_EFAIL, "%s: out of memory", name)
-                    : sph_stream_write(&out, sb.data, sb.len, err);
+    /* each thread formats its share of a block; the shares are written
+     * in order */
+    const int nt = sph_threads();
+    struct strbuf *sb = calloc((size_t)nt, sizeof *sb);
+    if (!sb) {
+        sph_stream_abort(&out);
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
     }
-    sb_free(&sb);
+    for (int t = 0; t < nt; t++)
+        sb_init(&sb[t]);
+    const size_t block = 8192 * (size_t)nt;
+    for (size_t k = 0; k < pp->n && !st; k += block) {
+        const size_t k1 = k + block < pp->n ? k + block : pp->n;
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static, 1) num_threads(nt)
+#endif
+        for (int t = 0; t < nt; t++) {
+            sb_clear(&sb[t]);
+            io_part_write_rows(&sb[t], k + (k1 - k) * (size_t)t / (size_t)nt,
+                               k + (k1 - k) * (size_t)(t + 1) / (size_t)nt, cols, pp->slot);
+        }
+        for (int t = 0; t < nt && !st; t++)
+            st = sb[t].oom ? sph_fail(err, SPH_EFAIL, "%s: out of memory", name)
+                           : sph_stream_write(&out, sb[t].data, sb[t].len, err);
+    }
+    for (int t = 0; t < nt; t++)
+        sb_free(&sb[t]);
+    free(sb);
     if (st) {
         sph_stream_abort(&out);
         return st;

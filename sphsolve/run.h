@@ -71,6 +71,7 @@ struct sph_cells {
     int *start[2];            /* [cell] -> first entry in list; start[c+1] - start[c] = count */
     int *list[2];             /* 0-based particle indices */
     sph_pos *cx[2], *cz[2];   /* the positions in list order (pair_search.h) */
+    int boundary_nct;         /* the grid size the boundary lists were built for */
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     size_t list_cap[2];
 };

@@ -26,16 +26,23 @@ static enum sph_status rates(struct sph_run *run, struct sph_err *err)
 
 /* the fluid's half step from the saved state: positions first (their rate
  * is the stage's velocity), then velocities */
-static void half_step_motion(struct sph_run *run, size_t nb, size_t n, sph_real dt2)
+static inline void half_step_motion(struct sph_run *run, size_t i, sph_real dt2)
 {
     struct sph_particles *p = &run->p;
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        p->x[i] = p->xo[i] + dt2 * rate_x(run, i);
-        p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
-        p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
-        p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
-    }
+    p->x[i] = p->xo[i] + dt2 * rate_x(run, i);
+    p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
+    p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
+    p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
+}
+
+static inline void save_state(struct sph_particles *p, size_t i)
+{
+    p->xo[i] = p->x[i];
+    p->zo[i] = p->z[i];
+    p->uo[i] = p->u[i];
+    p->wo[i] = p->w[i];
+    p->rhoo[i] = p->rho[i];
+    p->teo[i] = p->te[i];
 }
 
 enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err)
@@ -50,24 +57,22 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         return st;
     if (run->par.variable_dt)
         run->ddt_p = timestep_variable(run);
+    /* Each fluid particle's updates depend on itself only, and the
+     * boundary updates (dbc.c) on boundary particles only: one pass over
+     * the fluid per stage, in the order of the legacy's separate loops. */
     SPH_PARALLEL_FOR
-    for (size_t i = first; i < n; i++) {
-        p->xo[i] = p->x[i];
-        p->zo[i] = p->z[i];
-        p->uo[i] = p->u[i];
-        p->wo[i] = p->w[i];
-        p->rhoo[i] = p->rho[i];
-        p->teo[i] = p->te[i];
-    }
+    for (size_t i = first; i < nb; i++)
+        save_state(p, i);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
+        save_state(p, i);
         p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         p->pvol[i] = p->m[i] / p->rho[i];
         p->te[i] = p->teo[i] + dt2 * p->ate[i];
         eos_particle(run, i);
+        half_step_motion(run, i, dt2);
     }
     dbc_predict(run, dt2);
-    half_step_motion(run, nb, n, dt2);
 
     /* corrector */
     if ((st = rates(run, err)))
@@ -76,28 +81,23 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         run->ddt_c = timestep_variable(run);
         run->dt = r_min(run->ddt_p, run->ddt_c);
     }
+    /* the half step, then the final state y = 2 y_half - y_0 */
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
         p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         p->te[i] = p->teo[i] + dt2 * p->ate[i];
-    }
-    dbc_correct_half(run, dt2);
-    half_step_motion(run, nb, n, dt2);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
+        half_step_motion(run, i, dt2);
         p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
         p->pvol[i] = p->m[i] / p->rho[i];
         p->te[i] = R(2.0) * p->te[i] - p->teo[i];
         eos_particle(run, i);
-    }
-    dbc_correct_final(run);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
         p->x[i] = R(2.0) * p->x[i] - p->xo[i];
         p->z[i] = R(2.0) * p->z[i] - p->zo[i];
         p->u[i] = R(2.0) * p->u[i] - p->uo[i];
         p->w[i] = R(2.0) * p->w[i] - p->wo[i];
     }
+    dbc_correct_half(run, dt2);
+    dbc_correct_final(run);
     gate_move(run);
     return SPH_OK;
 }
