@@ -1,5 +1,6 @@
 #include "cells.h"
 
+#include "interaction.h"
 #include "parallel.h"
 #include "particles.h"
 
@@ -60,6 +61,12 @@ static enum sph_status ensure_list(struct sph_cells *c, int kind, size_t n, stru
     if (!pz)
         return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
     c->cz[kind] = pz;
+    for (int f = 0; f < c->nview; f++) {
+        sph_real *v = realloc(c->view[kind][f], (n ? n : 1) * sizeof *v);
+        if (!v)
+            return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
+        c->view[kind][f] = v;
+    }
     c->list_cap[kind] = n;
     return SPH_OK;
 }
@@ -135,6 +142,7 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     if (!st)
         st = sort_range(run, 0, (size_t)k->nbf, err);
 #endif
+    c->nview = interaction_view_fields(run);
     if (!st)
         st = ensure_list(c, KIND_BOUNDARY, nb, err);
     if (!st)
@@ -270,6 +278,8 @@ void cells_free(struct sph_cells *c)
         free(c->list[k]);
         free(c->cx[k]);
         free(c->cz[k]);
+        for (int f = 0; f < VIEW_FIELDS; f++)
+            free(c->view[k][f]);
     }
     free(c->cell_of);
     memset(c, 0, sizeof *c);

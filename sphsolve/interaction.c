@@ -3,6 +3,7 @@
 #include "parallel.h"
 
 #include "boundary/pair_dynamic.h"
+#include "boundary/pair_dynamic_search.h"
 #include "pair_batch.h"
 #include "kernel/kernel.h"
 
@@ -35,16 +36,19 @@ static void force_batch_apply(struct sph_run *run, const struct pair_batch *b)
     pair_acc_store(p, cur, &acc);
 }
 
-/* pass 1 for kernel KFN: gather (1a), then the vectorised arithmetic
- * (1b); TENSILE is a constant in each copy */
+/* pass 1 for kernel KFN: gather (1a; done by the search where it can:
+ * pair_dynamic_search.h), then the vectorised arithmetic (1b); TENSILE is
+ * a constant in each copy */
 #define FORCE_PASS1(KFN, TENSILE)                                                                 \
     do {                                                                                          \
-        const sph_pos *x = run->p.x, *z = run->p.z;                                               \
-        for (int q = 0; q < n; q++) {                                                             \
-            const int i = b->i[q], j = b->j[q];                                                   \
-            b->drx[q] = x[i] - x[j];                                                              \
-            b->drz[q] = z[i] - z[j];                                                              \
-            pair_dynamic_gather(&run->p, TENSILE, i, j, &b->in[0][q], SPH_BATCH_LD);             \
+        if (!SPH_PAIR_DYNAMIC_SEARCH) {                                                           \
+            const sph_pos *x = run->p.x, *z = run->p.z;                                           \
+            for (int q = 0; q < n; q++) {                                                         \
+                const int i = b->i[q], j = b->j[q];                                               \
+                b->drx[q] = x[i] - x[j];                                                          \
+                b->drz[q] = z[i] - z[j];                                                          \
+                pair_dynamic_gather(&run->p, TENSILE, i, j, &b->in[0][q], SPH_BATCH_LD);         \
+            }                                                                                     \
         }                                                                                         \
         const struct sph_params *k_ = &run->par;                                                  \
         _Pragma("omp simd reduction(max : vdt)") for (int q = 0; q < n; q++)                      \
@@ -81,6 +85,10 @@ _Static_assert(PAIR_TERMS == SPH_BATCH_TERMS && PAIR_INPUTS == SPH_BATCH_INPUTS,
 #define SWEEP_CTX_INIT(run, c) ((c)->visc_dt = 0, (c)->batch.n = 0)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((ctx)->visc_dt = r_max((c)->visc_dt, (ctx)->visc_dt))
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
+#if SPH_PAIR_DYNAMIC_SEARCH
+#define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
+    pair_dynamic_search(run, k2, j0, j1, i, xi, zi, (run)->par.tensile, b)
+#endif
 
 FORCE_BATCH(batch_forces_gaussian, kernel_gaussian)
 #define SWEEP_NAME sweep_forces_gaussian
@@ -114,6 +122,7 @@ FORCE_BATCH(batch_forces_wendland, kernel_wendland)
 #undef SWEEP_CTX_INIT
 #undef SWEEP_CTX_MERGE
 #undef SWEEP_BATCH_OF
+#undef SWEEP_SEARCH_RANGE
 
 void interaction_forces(struct sph_run *run)
 {
@@ -127,6 +136,27 @@ void interaction_forces(struct sph_run *run)
         p->ux[i] = p->wx[i] = 0;
         p->ate[i] = 0;
     }
+#if SPH_PAIR_DYNAMIC_SEARCH
+    /* the fields the search reads, in list order */
+    const struct sph_cells *c = &run->cells;
+    const int tensile = run->par.tensile;
+    for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
+        const int *list = c->list[kind];
+        sph_real *const *v = c->view[kind];
+        SPH_PARALLEL_FOR
+        for (int e = 0; e < c->start[kind][c->nct]; e++) {
+            const int j = list[e];
+            v[VIEW_U][e] = p->u[j];
+            v[VIEW_W][e] = p->w[j];
+            v[VIEW_RHO][e] = p->rho[j];
+            v[VIEW_CS][e] = p->cs[j];
+            v[VIEW_PR][e] = p->pr[j];
+            v[VIEW_M][e] = p->m[j];
+            if (tensile)
+                v[VIEW_TR][e] = tensile_r(p, j);
+        }
+    }
+#endif
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
@@ -145,4 +175,11 @@ void interaction_forces(struct sph_run *run)
         break;
     }
     run->visc_dt = ctx.visc_dt;
+}
+
+int interaction_view_fields(const struct sph_run *run)
+{
+    if (!SPH_PAIR_DYNAMIC_SEARCH)
+        return 0;
+    return run->par.tensile ? VIEW_FIELDS : VIEW_TR;
 }

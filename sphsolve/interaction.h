@@ -8,5 +8,8 @@
 #include "run.h"
 
 void interaction_forces(struct sph_run *run);
+/* how many of the fields VIEW_* the force sweep keeps in list order
+ * (sph_cells.view): 0 where its search does not gather */
+int interaction_view_fields(const struct sph_run *run);
 
 #endif

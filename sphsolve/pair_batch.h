@@ -35,8 +35,8 @@ struct pair_batch {
     /* slack: the search stores whole vectors (pair_search.h) */
     _Alignas(64) int i[SPH_BATCH_CAP + 8];
     _Alignas(64) int j[SPH_BATCH_CAP + 8];
-    _Alignas(64) sph_pos drx[SPH_BATCH_CAP];
-    _Alignas(64) sph_pos drz[SPH_BATCH_CAP];
+    _Alignas(64) sph_pos drx[SPH_BATCH_CAP + 8];
+    _Alignas(64) sph_pos drz[SPH_BATCH_CAP + 8];
     _Alignas(64) sph_real in[SPH_BATCH_INPUTS][SPH_BATCH_LD];
     _Alignas(64) sph_real ti[SPH_BATCH_TERMS][SPH_BATCH_LD];
     _Alignas(64) sph_real tj[SPH_BATCH_TERMS][SPH_BATCH_LD];

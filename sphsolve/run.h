@@ -59,6 +59,10 @@ struct sph_particles {
      * their scratch lives there (filter_*.c), so no memory is spent on it. */
 };
 
+/* Particle fields the force sweep copies into cell-list order, where its
+ * search gathers the pair inputs as it tests candidates (interaction.c). */
+enum { VIEW_U, VIEW_W, VIEW_RHO, VIEW_CS, VIEW_PR, VIEW_M, VIEW_TR, VIEW_FIELDS };
+
 /* Square cells of side 2h; two lists per cell (boundary, fluid), each in
  * ascending particle order (compressed rows, rebuilt at every refresh). */
 enum { KIND_BOUNDARY = 0, KIND_FLUID = 1 };
@@ -71,6 +75,8 @@ struct sph_cells {
     int *start[2];            /* [cell] -> first entry in list; start[c+1] - start[c] = count */
     int *list[2];             /* 0-based particle indices */
     sph_pos *cx[2], *cz[2];   /* the positions in list order (pair_search.h) */
+    int nview;                /* fields of view[][] in use (0 .. VIEW_FIELDS) */
+    sph_real *view[2][VIEW_FIELDS];
     int boundary_nct;         /* the grid size the boundary lists were built for */
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     size_t list_cap[2];

@@ -200,7 +200,13 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
 
 #ifdef SWEEP_STRIPS
 /* the pairs of i with entries [j0, j1) of the kind-k2 lists, appended to
- * the batch (pair_search.h) */
+ * the batch: by pair_search.h, unless the includer searches itself */
+#ifndef SWEEP_SEARCH_RANGE
+#define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
+    pair_search_range(c->cx[k2], c->cz[k2], c->list[k2], j0, j1, xi, zi, fourh2, i,              \
+                      (b)->i + (b)->n, (b)->j + (b)->n)
+#define SWEEP_SEARCH_RANGE_DEFAULT
+#endif
 #define SWEEP_SEARCH(i, k2, j0, j1)                                                               \
     do {                                                                                          \
         struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);                                              \
@@ -208,8 +214,7 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
             const int je_ = (j1) - jc_ < SPH_BATCH_CAP ? (j1) : jc_ + SPH_BATCH_CAP;              \
             if (b_->n + (je_ - jc_) > SPH_BATCH_CAP)                                              \
                 SWEEP_BATCH(run, ctx, b_);                                                        \
-            b_->n += pair_search_range(c->cx[k2], c->cz[k2], c->list[k2], jc_, je_, xi_, zi_,     \
-                                       fourh2, i, b_->i + b_->n, b_->j + b_->n);                  \
+            b_->n += SWEEP_SEARCH_RANGE(run, b_, k2, jc_, je_, i, xi_, zi_);                      \
         }                                                                                         \
     } while (0)
 
@@ -225,6 +230,7 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
     const sph_pos *x = run->p.x, *z = run->p.z;
     const sph_real fourh2 = run->par.fourh2;
     const int ncx = c->ncx, up = lz + 1 < c->ncz;
+    (void)fourh2; /* when the includer searches itself */
     for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
         const int *st1 = c->start[k1], *l1 = c->list[k1];
         for (int lx = 0; lx < ncx; lx++) {
@@ -318,6 +324,10 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #undef SWEEP_CELLS
 #undef SWEEP_STRIPS
 #undef SWEEP_SEARCH
+#ifdef SWEEP_SEARCH_RANGE_DEFAULT
+#undef SWEEP_SEARCH_RANGE
+#undef SWEEP_SEARCH_RANGE_DEFAULT
+#endif
 #undef SWEEP_FIND
 #undef SWEEP_DRAIN
 #undef SWEEP_NEIGHBOUR
