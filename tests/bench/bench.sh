@@ -37,10 +37,10 @@ trap 'rm -rf "$work"' EXIT
 
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
-# run_case NAME DIR THREADS -> one table row
-run_case() {
-    local name=$1 dir=$2 t=$3 times=() rss=0 steps=0 np
-    np=$(sed -n 26p "$dir/INDAT" | tr -d ' ')
+# measure DIR THREADS: sets np, steps, med (median wall s), rss (peak kB), all
+measure() {
+    local dir=$1 t=$2 times=() wall kb
+    np=$(sed -n 26p "$dir/INDAT" | tr -d ' ') rss=0 steps=0
     for ((r = 1; r <= repeat; r++)); do
         rm -rf "$work/run" && cp -r "$dir" "$work/run"
         /usr/bin/time -f "%e %M" -o "$work/time" "$sphsolve" -t "$t" "$work/run" > "$work/log"
@@ -49,15 +49,20 @@ run_case() {
         [ "$kb" -gt "$rss" ] && rss=$kb
         steps=$(grep -oE '^done: [0-9]+ steps' "$work/log" | awk '{print $2}')
     done
-    local med
     med=$(printf '%s\n' "${times[@]}" | median)
-    awk -v n="$name" -v np="$np" -v s="$steps" -v w="$med" -v t="$t" -v kb="$rss" -v all="${times[*]}" 'BEGIN {
-        ps = np * s / w
-        printf "| %s | %d | %d | %d | %.1f | %.3g | %.0f | %.1f | %.0f | %s |\n", n, np, t, s, w, ps, 1e9 / ps, kb / 1024, kb * 1024 / np, all }'
+    all="${times[*]}"
+}
+
+# row NAME THREADS NS_PER_PARTICLE_STEP -> one table row from the last measure
+row() {
+    awk -v n="$1" -v t="$2" -v ns="$3" -v np="$np" -v s="$steps" -v w="$med" -v kb="$rss" \
+        -v all="$all" 'BEGIN {
+        printf "| %s | %d | %d | %d | %.1f | %.3g | %.0f | %.1f | %.0f | %s |\n", n, np, t, s, w,
+               np * s / w, ns, kb / 1024, kb * 1024 / np, all }'
 }
 
 header() {
-    echo "| case | particles | threads | steps | wall s (median) | particle-steps/s | ns per particle-step | peak RSS MB | bytes/particle | all runs (s) |"
+    echo "| case | particles | threads | steps | wall s (median) | particle-steps/s | ns per particle-step (*) | peak RSS MB | bytes/particle | all runs (s) |"
     echo "|---|---|---|---|---|---|---|---|---|---|"
 }
 
@@ -68,7 +73,10 @@ header
 if [ $case1 -eq 1 ]; then
     mkdir -p "$work/case1"
     (cd "$work/case1" && "$sphgen" -q "$src/cases/Case1/Case1.txt")
-    for t in $threads; do run_case "Case1, t = 3 s" "$work/case1" "$t"; done
+    for t in $threads; do
+        measure "$work/case1" "$t"
+        row "Case1, t = 3 s" "$t" "$(awk -v w="$med" -v s="$steps" -v np="$np" 'BEGIN { print 1e9 * w / (s * np) }')"
+    done
     if [ -n "$legacy" ]; then
         ltimes=()
         for ((r = 1; r <= repeat; r++)); do
@@ -81,19 +89,34 @@ if [ $case1 -eq 1 ]; then
         echo "legacy SPHYSICS_2D on the same IPART: median ${lmed} s (runs: ${ltimes[*]})"
     fi
 fi
-# the dam break at finer spacings: dx for the target size, a few tens of steps
+# The dam break at finer spacings: dx for the target size, a few tens of
+# steps. Reading IPART and writing the last files weigh heavily in so few
+# steps, so each size runs twice, to t and to 2t: the cost per
+# particle-step is the difference of the two walls over the difference of
+# their steps (the time loop alone).
 for size in $sizes; do
     case $size in
     50k) dx=0.0096 ;; 500k) dx=0.003 ;; 2M) dx=0.0015 ;;
     *) echo "bench.sh: size $size: expected 50k, 500k or 2M" >&2; exit 2 ;;
     esac
-    d="$work/dam_$size"
-    mkdir -p "$d"
-    # same geometry; the first, fixed dt and tmax scale with the spacing
-    awk -v dx="$dx" 'NR == 18 { printf "%s,%s  spacing\n", dx, dx; next }
-                     NR == 31 { printf "%.6g,%.6g  tmax, out\n", 0.15 * dx, 0.15 * dx; next }
-                     NR == 34 { printf "%.6g,1  dt\n", 0.004 * dx; next } { print }' \
-        "$src/cases/Case1/Case1.txt" > "$d/case.txt"
-    (cd "$d" && "$sphgen" -q case.txt)
-    for t in $threads; do run_case "dam break dx = $dx" "$d" "$t"; done
+    for len in 1 2; do
+        d="$work/dam_${size}_$len"
+        mkdir -p "$d"
+        # same geometry; the first, fixed dt and tmax scale with the spacing
+        awk -v dx="$dx" -v len="$len" 'NR == 18 { printf "%s,%s  spacing\n", dx, dx; next }
+                         NR == 31 { printf "%.6g,%.6g  tmax, out\n", len * 0.15 * dx, len * 0.15 * dx; next }
+                         NR == 34 { printf "%.6g,1  dt\n", 0.004 * dx; next } { print }' \
+            "$src/cases/Case1/Case1.txt" > "$d/case.txt"
+        (cd "$d" && "$sphgen" -q case.txt)
+    done
+    for t in $threads; do
+        measure "$work/dam_${size}_1" "$t"
+        w1=$med s1=$steps
+        measure "$work/dam_${size}_2" "$t"
+        row "dam break dx = $dx" "$t" "$(awk -v w1="$w1" -v s1="$s1" -v w2="$med" -v s2="$steps" -v np="$np" \
+            'BEGIN { print (s2 > s1) ? 1e9 * (w2 - w1) / ((s2 - s1) * np) : 0 }')"
+    done
 done
+echo
+echo "(*) Case1: wall / (steps x particles). Dam breaks: the time loop alone, from a run to t and"
+echo "one to 2t: (wall(2t) - wall(t)) / ((steps(2t) - steps(t)) x particles); the row shows the 2t run."
