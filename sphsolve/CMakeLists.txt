@@ -65,19 +65,29 @@ add_executable(sphsolve-legacy main.c)
 target_link_libraries(sphsolve-legacy PRIVATE sphsolver_legacy)
 install(TARGETS sphsolve sphsolve-legacy)
 
-# For the tests: a solver specialised to our Case1, its header written by
-# sphgen at build time.
+# For the tests: solvers specialised to our Case1 and Case2 (their headers
+# written by sphgen at build time), and the default mode in single
+# precision, whichever of the two the main build is not.
 if(BUILD_TESTING)
-  set(case1_dir ${CMAKE_CURRENT_BINARY_DIR}/case1_options)
-  add_custom_command(OUTPUT ${case1_dir}/sph_options.h
-                     COMMAND sphgen -q -o ${case1_dir} ${PROJECT_SOURCE_DIR}/cases/Case1/Case1.txt
-                     DEPENDS sphgen ${PROJECT_SOURCE_DIR}/cases/Case1/Case1.txt
-                     COMMENT "sph_options.h of Case1, for the specialised test solver")
-  add_custom_target(case1_options DEPENDS ${case1_dir}/sph_options.h)
-  sph_solver_library(sphsolver_case1 DEFINITIONS "SPH_OPTIONS_HEADER=\"${case1_dir}/sph_options.h\"")
-  add_dependencies(sphsolver_case1 case1_options)
-  add_executable(sphsolve-case1 main.c)
-  target_link_libraries(sphsolve-case1 PRIVATE sphsolver_case1)
+  foreach(c 1 2)
+    set(dir ${CMAKE_CURRENT_BINARY_DIR}/case${c}_options)
+    add_custom_command(OUTPUT ${dir}/sph_options.h
+                       COMMAND sphgen -q -o ${dir} ${PROJECT_SOURCE_DIR}/cases/Case${c}/Case${c}.txt
+                       DEPENDS sphgen ${PROJECT_SOURCE_DIR}/cases/Case${c}/Case${c}.txt
+                       COMMENT "sph_options.h of Case${c}, for the specialised test solver")
+    add_custom_target(case${c}_options DEPENDS ${dir}/sph_options.h)
+    sph_solver_library(sphsolver_case${c} DEFINITIONS "SPH_OPTIONS_HEADER=\"${dir}/sph_options.h\"")
+    add_dependencies(sphsolver_case${c} case${c}_options)
+    add_executable(sphsolve-case${c} main.c)
+    target_link_libraries(sphsolve-case${c} PRIVATE sphsolver_case${c})
+  endforeach()
+  if(SPH_SINGLE OR SPH_LEGACY_EXACT)
+    sph_solver_library(sphsolver_other)
+  else()
+    sph_solver_library(sphsolver_other DEFINITIONS SPH_SINGLE=1)
+  endif()
+  add_executable(sphsolve-other main.c)
+  target_link_libraries(sphsolve-other PRIVATE sphsolver_other)
 endif()
 
 add_executable(sphcompare sphcompare.c)

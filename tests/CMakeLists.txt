@@ -145,11 +145,41 @@ sph_test(agreement_Case2 LABEL agreement
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
                  --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+# the same windows in the other precision (sphsolve-other: single where the
+# main build is double), and with 2 threads
+sph_test(agreement_Case1_other_precision LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-other>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
+                 --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
+                 --dt-new 0.03:0.305)
+sph_test(agreement_Case2_other_precision LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-other>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
+                 --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+sph_test(agreement_Case1_2threads LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
+                 --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
+                 --dt-new 0.03:0.305)
+sph_test(agreement_Case2_2threads LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
+                 --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
+foreach(t agreement_Case1_2threads agreement_Case2_2threads)
+  set(env "OMP_NUM_THREADS=2")
+  if(SPH_HAVE_LEGACY)
+    list(APPEND env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
+  endif()
+  set_tests_properties(${t} PROPERTIES ENVIRONMENT "${env}" PROCESSORS 2)
+endforeach()
+
 # results do not depend on the number of threads
-sph_test(threads_identical LABEL agreement
-         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                 ${SPH_CASES}/Case1/Case1.txt 0.1)
-set_tests_properties(threads_identical PROPERTIES ENVIRONMENT "" PROCESSORS 2)
+foreach(c 1 2)
+  sph_test(threads_identical_Case${c} LABEL agreement
+           COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                   ${SPH_CASES}/Case${c}/Case${c}.txt 0.1)
+  set_tests_properties(threads_identical_Case${c} PROPERTIES ENVIRONMENT "" PROCESSORS 2)
+endforeach()
 
 # compile-time specialisation gives the same results and refuses other cases
 sph_test(specialised_Case1 LABEL agreement
@@ -160,6 +190,10 @@ sph_test(agreement_Case1_specialised LABEL agreement
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
                  --max-dev 0.01:0.305 --height 0.01 --energy 0.005 --dt-time 0.001:0.305
                  --dt-new 0.03:0.305)
+sph_test(agreement_Case2_specialised LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-case2>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
+                 --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
 
 sph_test(sphrun LABEL agreement
          COMMAND bash ${SCRIPTS}/sphrun.sh ${CMAKE_BINARY_DIR}/sphrun
