@@ -27,6 +27,8 @@
  *   SWEEP_BATCH(run, ctx, b)   runs and empties the batch b of found pairs
  *   SWEEP_BATCH_OF(ctx)        the batch of a context (the context type is
  *                              then required; every thread has its own)
+ *   SWEEP_FLUID_ONLY           (optional) the body ignores pairs with a
+ *                              boundary particle: they need not be found
  * It is included once per pair body (force sweep per kernel, filters). */
 
 #include "run.h"
@@ -44,6 +46,13 @@
 /* the default build's batched sweeps visit the pairs in strips (below) */
 #if defined(SWEEP_BATCH) && !SPH_LEGACY_EXACT
 #define SWEEP_STRIPS
+#endif
+/* SWEEP_FLUID_ONLY: a batched sweep for bodies that ignore every pair with
+ * a boundary particle may skip them in its strips */
+#if defined(SWEEP_STRIPS) && defined(SWEEP_FLUID_ONLY)
+#define SWEEP_FIRST_KIND KIND_FLUID
+#else
+#define SWEEP_FIRST_KIND KIND_BOUNDARY
 #endif
 
 #ifdef SWEEP_BATCH
@@ -231,7 +240,7 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
     const sph_real fourh2 = run->par.fourh2;
     const int ncx = c->ncx, up = lz + 1 < c->ncz;
     (void)fourh2; /* when the includer searches itself */
-    for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
+    for (int k1 = SWEEP_FIRST_KIND; k1 <= KIND_FLUID; k1++) {
         const int *st1 = c->start[k1], *l1 = c->list[k1];
         for (int lx = 0; lx < ncx; lx++) {
             const int a = lx + lz * ncx;
@@ -242,8 +251,8 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
             for (int ii = st1[a]; ii < st1[a + 1]; ii++) {
                 const int i = l1[ii];
                 const sph_pos xi_ = x[i], zi_ = z[i];
-                for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : KIND_BOUNDARY; k2 <= KIND_FLUID;
-                     k2++) {
+                for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : SWEEP_FIRST_KIND;
+                     k2 <= KIND_FLUID; k2++) {
                     const int *st2 = c->start[k2];
                     /* in i's own cell: the same kind after i; for a boundary
                      * i every fluid particle; for a fluid i no boundary
@@ -262,6 +271,7 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
 static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 {
     const int ncz = run->cells.ncz, nct = run->cells.nct;
+    (void)ctx; /* bodies with nothing to merge */
 #if SPH_LEGACY_EXACT
     for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
         for (int lz = 0; lz < ncz; lz++)
@@ -323,6 +333,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 
 #undef SWEEP_CELLS
 #undef SWEEP_STRIPS
+#undef SWEEP_FIRST_KIND
 #undef SWEEP_SEARCH
 #ifdef SWEEP_SEARCH_RANGE_DEFAULT
 #undef SWEEP_SEARCH_RANGE

@@ -23,13 +23,11 @@ static struct mls_scratch scratch_of(struct sph_particles *p)
 }
 
 static inline void mls_moments_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
-                                    sph_real rr2)
+                                    sph_real wab)
 {
     struct sph_particles *p = &run->p;
     if (i < run->par.nb || j < run->par.nb)
         return;
-    sph_real wab, frx, frz;
-    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
     const sph_real vj = p->pvol[j], vi = p->pvol[i];
     const struct mls_scratch s = scratch_of(p);
     s.a11[i] = s.a11[i] + wab * vj;
@@ -47,13 +45,11 @@ static inline void mls_moments_pair(struct sph_run *run, int i, int j, sph_pos d
 }
 
 static inline void mls_density_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
-                                    sph_real rr2)
+                                    sph_real wab)
 {
     struct sph_particles *p = &run->p;
     if (i < run->par.nb || j < run->par.nb)
         return;
-    sph_real wab, frx, frz;
-    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
     const struct mls_scratch s = scratch_of(p);
     const sph_real wi = (sph_real)((s.beta0[i] + s.beta1x[i] * drx + s.beta1z[i] * drz) * wab);
     const sph_real wj = (sph_real)((s.beta0[j] - s.beta1x[j] * drx - s.beta1z[j] * drz) * wab);
@@ -61,17 +57,17 @@ static inline void mls_density_pair(struct sph_run *run, int i, int j, sph_pos d
     s.rho_sum[j] = s.rho_sum[j] + p->m[i] * wj;
 }
 
-#define SWEEP_NAME sweep_mls_moments
-#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) mls_moments_pair(run, i, j, drx, drz, rr2)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_PAIR
+#define FILTER_SWEEP sweep_mls_moments
+#define FILTER_PAIR mls_moments_pair
+#include "filter_batch.h"
+#undef FILTER_SWEEP
+#undef FILTER_PAIR
 
-#define SWEEP_NAME sweep_mls_density
-#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) mls_density_pair(run, i, j, drx, drz, rr2)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_PAIR
+#define FILTER_SWEEP sweep_mls_density
+#define FILTER_PAIR mls_density_pair
+#include "filter_batch.h"
+#undef FILTER_SWEEP
+#undef FILTER_PAIR
 
 /* Crout LU without pivoting (unit upper triangle), with the legacy's
  * singularity tests. lu holds U above the diagonal and L on and below it.
@@ -159,7 +155,8 @@ void filter_mls(struct sph_run *run)
         s.rho_sum[i] = 0;
         s.a11[i] = s.a12[i] = s.a13[i] = s.a22[i] = s.a23[i] = s.a33[i] = 0;
     }
-    sweep_mls_moments(run, NULL);
+    filter_positions_to_lists(run);
+    sweep_mls_moments(run);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         s.a11[i] = s.a11[i] + adh * p->m[i] / p->rho[i];
@@ -180,7 +177,7 @@ void filter_mls(struct sph_run *run)
             s.beta1z[i] = col[2];
         }
     }
-    sweep_mls_density(run, NULL);
+    sweep_mls_density(run);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < p->n; i++) {
         s.rho_sum[i] = s.rho_sum[i] + s.beta0[i] * adh * p->m[i];

@@ -8,26 +8,26 @@
 #define RHO_SUM(p) ((p)->az)
 
 static inline void shepard_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
-                                sph_real rr2)
+                                sph_real wab)
 {
     struct sph_particles *p = &run->p;
     sph_real *sum_wab = SUM_WAB(p), *rho_sum = RHO_SUM(p);
     const int nb = run->par.nb;
+    (void)drx;
+    (void)drz;
     if (i < nb || j < nb)
         return;
-    sph_real wab, frx, frz;
-    kernel_eval(&run->par, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
     sum_wab[i] = sum_wab[i] + wab * p->pvol[j];
     rho_sum[i] = rho_sum[i] + p->m[j] * wab;
     sum_wab[j] = sum_wab[j] + wab * p->pvol[i];
     rho_sum[j] = rho_sum[j] + p->m[i] * wab;
 }
 
-#define SWEEP_NAME sweep_shepard
-#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) shepard_pair(run, i, j, drx, drz, rr2)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_PAIR
+#define FILTER_SWEEP sweep_shepard
+#define FILTER_PAIR shepard_pair
+#include "filter_batch.h"
+#undef FILTER_SWEEP
+#undef FILTER_PAIR
 
 void filter_shepard(struct sph_run *run)
 {
@@ -39,7 +39,8 @@ void filter_shepard(struct sph_run *run)
         sum_wab[i] = 0;
         rho_sum[i] = 0;
     }
-    sweep_shepard(run, NULL);
+    filter_positions_to_lists(run);
+    sweep_shepard(run);
     SPH_PARALLEL_FOR
     for (size_t i = (size_t)run->par.nb; i < p->n; i++) {
         /* self contribution W(0) */

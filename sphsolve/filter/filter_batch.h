@@ -1,0 +1,127 @@
+/* Batched pair sweeps of the density filters (pair_batch.h): pass 1 forms
+ * each found pair's separation (from the current positions) and kernel
+ * value, vectorised; pass 2 hands the pairs, in the order the sweep found
+ * them, to the filter's pair body. The filters ignore pairs with boundary
+ * particles, so the default build's strips skip them.
+ *
+ * Before including, define FILTER_PAIR(run, i, j, drx, drz, wab) and
+ * FILTER_SWEEP (the name prefix); this defines FILTER_SWEEP_<kernel> for
+ * the four kernels and FILTER_SWEEP(run), which runs the case's. */
+#include "../kernel/kernel.h"
+#include "../pair_batch.h"
+
+#ifndef SPH_FILTER_BATCH_CTX
+#define SPH_FILTER_BATCH_CTX
+/* the filters' search tests the current positions: the list-ordered copy
+ * is taken at the last refresh, when the particles stood elsewhere */
+static inline void filter_positions_to_lists(struct sph_run *run)
+{
+    struct sph_cells *c = &run->cells;
+    for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
+        const int *list = c->list[kind];
+        sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
+        SPH_PARALLEL_FOR
+        for (int e = 0; e < c->start[kind][c->nct]; e++) {
+            cx[e] = run->p.x[list[e]];
+            cz[e] = run->p.z[list[e]];
+        }
+    }
+}
+
+struct filter_ctx {
+    struct pair_batch batch;
+};
+#endif
+
+#define FILTER_CAT2(a, b) a##b
+#define FILTER_CAT(a, b) FILTER_CAT2(a, b)
+
+#define FILTER_BATCH_FN(KFN)                                                                      \
+    static void FILTER_CAT(FILTER_SWEEP, FILTER_CAT(_batch_, KFN))(                               \
+        struct sph_run * run, struct filter_ctx * ctx, struct pair_batch * b)                     \
+    {                                                                                             \
+        (void)ctx;                                                                                \
+        const int n = b->n;                                                                       \
+        const sph_pos *x = run->p.x, *z = run->p.z;                                               \
+        const struct sph_params *k_ = &run->par;                                                  \
+        sph_real *wab = b->in[0];                                                                 \
+        for (int q = 0; q < n; q++) {                                                             \
+            b->drx[q] = x[b->i[q]] - x[b->j[q]];                                                  \
+            b->drz[q] = z[b->i[q]] - z[b->j[q]];                                                  \
+        }                                                                                         \
+        _Pragma("omp simd") for (int q = 0; q < n; q++)                                           \
+        {                                                                                         \
+            const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
+            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
+            sph_real w, fx, fz;                                                                   \
+            KFN(k_, rr2, drx, drz, &w, &fx, &fz);                                                 \
+            wab[q] = w;                                                                           \
+        }                                                                                         \
+        for (int q = 0; q < n; q++)                                                               \
+            FILTER_PAIR(run, b->i[q], b->j[q], b->drx[q], b->drz[q], wab[q]);                     \
+        b->n = 0;                                                                                 \
+    }
+
+#define SWEEP_CTX_TYPE struct filter_ctx
+#define SWEEP_CTX_INIT(run, c) ((c)->batch.n = 0)
+#define SWEEP_CTX_MERGE(run, ctx, c) ((void)0)
+#define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
+#define SWEEP_FLUID_ONLY
+
+#define FILTER_KERNEL(KFN)                                                                        \
+    FILTER_BATCH_FN(KFN)
+FILTER_KERNEL(kernel_gaussian)
+FILTER_KERNEL(kernel_quadratic)
+FILTER_KERNEL(kernel_cubic)
+FILTER_KERNEL(kernel_wendland)
+
+#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _gaussian)
+#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_gaussian)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_BATCH
+#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _quadratic)
+#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_quadratic)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_BATCH
+#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _cubic)
+#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_cubic)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_BATCH
+#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _wendland)
+#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_wendland)
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_BATCH
+
+static void FILTER_SWEEP(struct sph_run *run)
+{
+    struct filter_ctx ctx;
+    ctx.batch.n = 0;
+    switch (SPH_OPT(run, kernel)) {
+    case KERNEL_GAUSSIAN:
+        FILTER_CAT(FILTER_SWEEP, _gaussian)(run, &ctx);
+        break;
+    case KERNEL_QUADRATIC:
+        FILTER_CAT(FILTER_SWEEP, _quadratic)(run, &ctx);
+        break;
+    case KERNEL_CUBIC:
+        FILTER_CAT(FILTER_SWEEP, _cubic)(run, &ctx);
+        break;
+    default:
+        FILTER_CAT(FILTER_SWEEP, _wendland)(run, &ctx);
+        break;
+    }
+}
+
+#undef FILTER_KERNEL
+#undef FILTER_BATCH_FN
+#undef SWEEP_CTX_TYPE
+#undef SWEEP_CTX_INIT
+#undef SWEEP_CTX_MERGE
+#undef SWEEP_BATCH_OF
+#undef SWEEP_FLUID_ONLY
+#undef FILTER_CAT
+#undef FILTER_CAT2
