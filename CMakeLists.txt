@@ -57,6 +57,9 @@ target_include_directories(sphversion INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 include(CTest)
 
+# HDF5 run files (formats/io_h5.c; Debian libhdf5-dev)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
 add_subdirectory(formats)
 add_subdirectory(sphgen)
 add_subdirectory(sphsolve)

@@ -21,3 +21,12 @@ add_library(sphformats STATIC
 )
 target_include_directories(sphformats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphformats PUBLIC m)
+
+# HDF5 run files, their XDMF index and VTK output: a library of its own, so
+# that only the tools that write or read them link HDF5.
+add_library(sphformats_h5 STATIC
+    io_h5.c
+    io_xdmf.c
+    io_vtk.c
+)
+target_link_libraries(sphformats_h5 PUBLIC sphformats HDF5::HDF5)

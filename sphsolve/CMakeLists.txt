@@ -19,6 +19,7 @@ set(SPH_SOLVER_SOURCES
     integrator/predictor_corrector.c
     energy.c
     output.c
+    report.c
     simulation.c
 )
 
@@ -29,7 +30,7 @@ function(sph_solver_library name)
   cmake_parse_arguments(S "" "" "DEFINITIONS" ${ARGN})
   add_library(${name} STATIC ${SPH_SOLVER_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC sphformats sphversion m)
+  target_link_libraries(${name} PUBLIC sphformats sphformats_h5 sphversion m)
   if(OpenMP_C_FOUND)
     target_link_libraries(${name} PUBLIC OpenMP::OpenMP_C)
   endif()
@@ -93,6 +94,10 @@ endif()
 add_executable(sphcompare sphcompare.c)
 target_link_libraries(sphcompare PRIVATE sphformats sphversion m)
 install(TARGETS sphcompare)
+
+add_executable(sphconvert sphconvert.c)
+target_link_libraries(sphconvert PRIVATE sphformats_h5 sphversion)
+install(TARGETS sphconvert)
 
 # sphrun: generate, build specialised (cached), run
 set(SPHGEN $<TARGET_FILE:sphgen>)

@@ -390,6 +390,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     if (st)
         return st;
     take_indat(run, &d);
+    run->indat = d;
 #if SPH_LEGACY_EXACT
     /* the legacy solver was built with the case's position precision */
     int prec = case_position_precision(dir);

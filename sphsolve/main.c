@@ -3,11 +3,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "load.h"
 #include "output.h"
 #include "parallel.h"
+#include "report.h"
 #include "simulation.h"
 #include "sph_version.h"
 
@@ -18,9 +18,15 @@ static void usage(FILE *fp)
           "Runs the case in DIR (default: the current directory): reads INDAT, IPART\n"
           "(or, on a restart, RESTART and PART_nnnn) and the moving-object files, and\n"
           "writes PART_nnnn, DT, ENERGY, RESTART, EPART (and DETPART_nnnn) there.\n"
+          "On a terminal it shows a progress bar, otherwise a line per output.\n"
           "\n"
           "options:\n"
-          "  -q, --quiet    no progress lines\n"
+          "      --output LIST  the snapshots as: legacy (PART_nnnn text files, the\n"
+          "                 default), hdf5 (PART.h5 with its XDMF index\n"
+          "                 PART.xmf, for ParaView), or legacy,hdf5 for both; DT, ENERGY,\n"
+          "                 RESTART and EPART are always written\n"
+          "  -q, --quiet    print nothing but errors\n"
+          "  -v, --verbose  also every INDAT value, a line per output and the files written\n"
           "  -t, --threads N  number of threads (default: OMP_NUM_THREADS, else all\n"
           "                 cores); results do not depend on it\n"
           "      --check    read and check the case, then stop (exit 0 if it would run)\n"
@@ -36,7 +42,8 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
     const char *dir = ".";
-    int quiet = 0, trace = 0, check = 0, ndirs = 0;
+    int quiet = 0, verbose = 0, trace = 0, check = 0, ndirs = 0;
+    int out_legacy = 1, out_hdf5 = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -50,6 +57,31 @@ int main(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             quiet = 1;
+        } else if (!strcmp(a, "-v") || !strcmp(a, "--verbose")) {
+            verbose = 1;
+        } else if (!strcmp(a, "--output")) {
+            const char *list = i + 1 < argc ? argv[++i] : "";
+            out_legacy = out_hdf5 = 0;
+            for (const char *c = list; *c;) {
+                size_t len = strcspn(c, ",");
+                if (len == 6 && !strncmp(c, "legacy", 6))
+                    out_legacy = 1;
+                else if (len == 4 && !strncmp(c, "hdf5", 4))
+                    out_hdf5 = 1;
+                else
+                    out_legacy = out_hdf5 = -1;
+                c += len;
+                if (*c == ',')
+                    c++;
+                if (out_legacy < 0)
+                    break;
+            }
+            if (out_legacy < 0 || (!out_legacy && !out_hdf5)) {
+                fprintf(stderr,
+                        "sphsolve: %s: expected legacy, hdf5 or legacy,hdf5, got '%s'\n", a,
+                        list);
+                return 2;
+            }
         } else if (!strcmp(a, "--trace")) {
             trace = 1;
         } else if (!strcmp(a, "--check")) {
@@ -78,6 +110,9 @@ int main(int argc, char **argv)
     static struct sph_run run;
     run.log = stdout;
     run.quiet = quiet;
+    run.verbose = verbose && !quiet;
+    run.out_legacy = out_legacy;
+    run.out_hdf5 = out_hdf5;
     run.trace = trace;
     struct sph_err err = {{0}};
     enum sph_status st = load_case(&run, dir, &err);
@@ -86,31 +121,24 @@ int main(int argc, char **argv)
         run_free(&run);
         return st;
     }
-    if (!quiet)
-        printf("sphsolve %s: %s: np = %d (boundary %d, fixed %d), kernel %d, h = %.9g, "
-               "dt = %.9g, tmax = %.9g, out = %.9g, %s arithmetic, %d thread(s)\n",
-               SPH_VERSION_STRING, dir, run.par.np, run.par.nb, run.par.nbf, run.opt.kernel,
-               (double)run.par.h, (double)run.dt, (double)run.par.tmax, (double)run.par.out,
-               SPH_REAL_NAME, sph_threads());
+    report_start(&run, dir);
     if (check) {
         if (!quiet)
             printf("%s: the case reads and its options are implemented\n", dir);
         run_free(&run);
         return 0;
     }
-    struct timespec a, b;
-    clock_gettime(CLOCK_MONOTONIC, &a);
     st = simulation_run(&run, &err);
-    clock_gettime(CLOCK_MONOTONIC, &b);
-    double wall = (double)(b.tv_sec - a.tv_sec) + 1e-9 * (double)(b.tv_nsec - a.tv_nsec);
-    if (st) {
+    /* PART.h5 keeps the snapshots written, whatever ended the run */
+    struct sph_err err2 = {{0}};
+    enum sph_status st2 = output_h5_close(&run, &err2);
+    report_summary(&run, dir, st != SPH_OK);
+    if (st)
         fprintf(stderr, "sphsolve: %s\n", err.msg);
-    } else if (!quiet) {
-        printf("done: %ld steps to t = %.9g s in %.1f s (%.3g particle-steps/s); %ld particle(s) "
-               "left the domain; %d PART files, %zu files written in %s\n",
-               run.itime, (double)run.time, wall,
-               wall > 0 ? (double)run.itime * run.par.np / wall : 0.0, run.removed, run.ngrab,
-               run.nwritten, dir);
+    if (st2) {
+        fprintf(stderr, "sphsolve: %s\n", err2.msg);
+        if (!st)
+            st = st2;
     }
     output_close(&run);
     run_free(&run);

@@ -10,10 +10,13 @@
 #include "fileio.h"
 #include "io_dt.h"
 #include "io_energy.h"
+#include "io_h5.h"
+#include "io_xdmf.h"
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
 #include "parallel.h"
+#include "sph_version.h"
 
 static void remember(struct sph_run *run, const char *name)
 {
@@ -97,12 +100,12 @@ enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *
     return st;
 }
 
-enum sph_status output_particles(struct sph_run *run, const char *name, const sph_pos *x,
-                                 const sph_pos *z, const sph_real *u, const sph_real *w,
-                                 const sph_real *rho, const sph_real *p, struct sph_err *err)
+/* The columns of a particle file, in the build's precision. */
+static void part_cols(const struct sph_run *run, const sph_pos *x, const sph_pos *z,
+                      const sph_real *u, const sph_real *w, const sph_real *rho,
+                      const sph_real *p, struct io_col cols[IO_PART_NCOL])
 {
     const struct sph_particles *pp = &run->p;
-    struct io_col cols[IO_PART_NCOL];
 #if SPH_SINGLE && !SPH_POS_DOUBLE
     cols[PART_X] = (struct io_col){.f = x};
     cols[PART_Z] = (struct io_col){.f = z};
@@ -123,6 +126,66 @@ enum sph_status output_particles(struct sph_run *run, const char *name, const sp
     cols[PART_P] = (struct io_col){.d = p};
     cols[PART_M] = (struct io_col){.d = pp->m};
 #endif
+}
+
+enum sph_status output_h5_open(struct sph_run *run, struct sph_err *err)
+{
+    if (!run->out_hdf5)
+        return SPH_OK;
+    struct io_h5_info info = {
+        .np = run->par.np, .nb = run->par.nb, .nbf = run->par.nbf, .indat = &run->indat,
+        .code_version = SPH_VERSION_STRING, .git_revision = SPH_GIT_REVISION,
+        .build_mode = SPH_SPECIALISED ? "specialised" : "generic", .precision = SPH_REAL_NAME,
+    };
+    char *path = sph_path_join(run->dir, "PART.h5");
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    const int restart = run->par.restart == 1 || run->par.restart == 3;
+    enum sph_status st = io_h5_create(&run->h5, path, &info, restart, err);
+    free(path);
+    return st;
+}
+
+/* The particle state (as given) as snapshot `number` of PART.h5. */
+enum sph_status output_h5_snapshot(struct sph_run *run, int number, const sph_pos *x,
+                                          const sph_pos *z, const sph_real *u, const sph_real *w,
+                                          const sph_real *rho, const sph_real *p,
+                                          struct sph_err *err)
+{
+    if (!run->h5)
+        return SPH_OK;
+    struct io_col cols[IO_PART_NCOL];
+    part_cols(run, x, z, u, w, rho, p, cols);
+    struct io_h5_meta meta = {number, (double)run->time, (double)run->dt, run->itime};
+    return io_h5_write(run->h5, &meta, run->p.n, cols, run->p.slot, run->p.flag, err);
+}
+
+enum sph_status output_h5_close(struct sph_run *run, struct sph_err *err)
+{
+    if (!run->h5)
+        return SPH_OK;
+    /* the snapshots written are kept whatever ended the run */
+    enum sph_status st = io_h5_close(run->h5, 1, err);
+    run->h5 = NULL;
+    char *h5 = sph_path_join(run->dir, "PART.h5"), *xmf = sph_path_join(run->dir, "PART.xmf");
+    if (!st)
+        st = h5 && xmf ? io_xdmf_write(h5, xmf, err) : sph_fail(err, SPH_EFAIL, "out of memory");
+    if (!st) {
+        remember(run, "PART.h5");
+        remember(run, "PART.xmf");
+    }
+    free(h5);
+    free(xmf);
+    return st;
+}
+
+enum sph_status output_particles(struct sph_run *run, const char *name, const sph_pos *x,
+                                 const sph_pos *z, const sph_real *u, const sph_real *w,
+                                 const sph_real *rho, const sph_real *p, struct sph_err *err)
+{
+    const struct sph_particles *pp = &run->p;
+    struct io_col cols[IO_PART_NCOL];
+    part_cols(run, x, z, u, w, rho, p, cols);
     /* formatted a block of rows at a time, so a large run needs no
      * file-sized buffer */
     char *path = sph_path_join(run->dir, name);
@@ -172,11 +235,11 @@ enum sph_status output_particles(struct sph_run *run, const char *name, const sp
 }
 
 /* poute: the particle file, one DT line, Floating_Bodies.RESTART */
-static enum sph_status poute(struct sph_run *run, const char *name, struct sph_err *err)
+static enum sph_status poute(struct sph_run *run, const char *name, int text, struct sph_err *err)
 {
     const struct sph_particles *p = &run->p;
-    enum sph_status st = output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, err);
-    if (st)
+    enum sph_status st = SPH_OK;
+    if (text && (st = output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, err)))
         return st;
     struct strbuf sb;
     sb_init(&sb);
@@ -198,7 +261,10 @@ enum sph_status output_part(struct sph_run *run, struct sph_err *err)
 {
     char name[32];
     snprintf(name, sizeof name, "PART_%04d", run->ngrab);
-    enum sph_status st = poute(run, name, err);
+    const struct sph_particles *p = &run->p;
+    enum sph_status st = poute(run, name, run->out_legacy, err);
+    if (!st)
+        st = output_h5_snapshot(run, run->ngrab, p->x, p->z, p->u, p->w, p->rho, p->p, err);
     if (st)
         return st;
     struct strbuf sb;
@@ -214,12 +280,12 @@ enum sph_status output_detpart(struct sph_run *run, struct sph_err *err)
 {
     char name[32];
     snprintf(name, sizeof name, "DETPART_%04d", run->ngrabdet);
-    return poute(run, name, err);
+    return poute(run, name, run->out_legacy, err);
 }
 
 enum sph_status output_epart(struct sph_run *run, struct sph_err *err)
 {
-    return poute(run, "EPART", err);
+    return poute(run, "EPART", 1, err);
 }
 
 enum sph_status output_energy(struct sph_run *run, struct sph_err *err)

@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "io_indat.h"
 #include "options.h"
 #include "sph_error.h"
 #include "sph_real.h"
@@ -93,6 +94,14 @@ struct sph_dt_info {
     sph_real dt1, dt2, dt_new; /* of the last variable-time-step call */
 };
 
+/* Progress reporting (report.c). */
+struct sph_report {
+    double t0, last;   /* wall clock at the start and at the last bar */
+    long first_step, last_step;
+    double last_time;  /* simulated time at the last bar */
+    int tty, bar_shown;
+};
+
 struct sph_run {
     char dir[4096];
     struct sph_options opt;
@@ -119,7 +128,13 @@ struct sph_run {
     long removed;       /* particles that left the domain */
 
     /* output */
+    struct sph_indat indat; /* as read, for the HDF5 file's attributes */
+    int out_legacy;         /* PART_nnnn / DETPART_nnnn text files (--output legacy) */
+    int out_hdf5;           /* snapshots in PART.h5 (--output hdf5) */
+    struct io_h5 *h5;
     int quiet;
+    int verbose;
+    struct sph_report report;
     int trace; /* a PART file after every step */
     FILE *log; /* progress and messages (stdout) */
     char **written;

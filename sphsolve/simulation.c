@@ -2,20 +2,13 @@
 
 #include <math.h>
 #include <string.h>
-#include <time.h>
 
 #include "eos/eos.h"
 #include "filter/filter.h"
 #include "cells.h"
 #include "integrator/integrator.h"
 #include "output.h"
-
-static double wall_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "report.h"
 
 /* The first particle whose state is not finite, or whose density is not
  * positive; -1 when all are sound. */
@@ -47,34 +40,26 @@ static void save_last_good(struct sph_run *run, struct sph_err *err)
     char name[32];
     snprintf(name, sizeof name, "PART_%04d", run->ngrab);
     struct sph_err e2;
-    if (output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, &e2) == SPH_OK) {
+    if (run->h5 && output_h5_snapshot(run, run->ngrab, p->x, p->z, p->u, p->w, p->rho, p->p, &e2))
+        return;
+    if (!run->out_legacy) {
+        size_t n = strlen(err->msg);
+        snprintf(err->msg + n, sizeof err->msg - n,
+                 "; the state before this step (t = %.9g s) is snapshot %d of PART.h5",
+                 (double)run->time, run->ngrab);
+    } else if (output_particles(run, name, p->x, p->z, p->u, p->w, p->rho, p->p, &e2) == SPH_OK) {
         size_t n = strlen(err->msg);
         snprintf(err->msg + n, sizeof err->msg - n,
                  "; the state before this step (t = %.9g s) is in %s", (double)run->time, name);
     }
 }
 
-static void progress(struct sph_run *run, const char *what, double t0)
-{
-    if (run->quiet)
-        return;
-    double wall = wall_seconds() - t0;
-    fprintf(run->log, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what,
-            (double)run->time, run->itime, (double)run->dt, wall);
-    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
-        double frac = (double)run->time / (double)run->par.tmax;
-        if (frac > 0 && frac < 1)
-            fprintf(run->log, "  ETA %.0f s", wall * (1 - frac) / frac);
-    }
-    fputc('\n', run->log);
-    fflush(run->log);
-}
-
 enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
 {
     const struct sph_params *k = &run->par;
-    const double t0 = wall_seconds();
     enum sph_status st = output_open(run, k->restart == 1 || k->restart == 3, err);
+    if (!st)
+        st = output_h5_open(run, err);
     if (!st)
         st = output_energy(run, err);
     if (st)
@@ -107,6 +92,7 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
         }
         run->itime++;
         run->time = run->time + run->dt;
+        report_step(run);
         /* keep the storage in cell order; it does not change the physics */
         if (run->itime % 10 == 0 && (st = cells_sort_fluid(run, err)))
             return st;
@@ -116,7 +102,7 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
                 return st;
             char name[32];
             snprintf(name, sizeof name, "PART_%04d", run->ngrab);
-            progress(run, name, t0);
+            report_output(run, name);
         }
         if (SPH_OPT(run, density_filter) > 0 && run->itime % SPH_OPT(run, filter_period) == 0)
             filter_apply(run);
@@ -138,6 +124,6 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
     }
     if ((st = output_epart(run, err)))
         return st;
-    progress(run, "EPART", t0);
+    report_output(run, "EPART");
     return SPH_OK;
 }

@@ -218,7 +218,19 @@ foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch na
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})
 endforeach()
+sph_test(tools_help LABEL errors
+         COMMAND bash ${SCRIPTS}/tools_help.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphsolve-legacy> $<TARGET_FILE:sphcompare>
+                 $<TARGET_FILE:sphconvert> ${CMAKE_BINARY_DIR}/sphrun)
+sph_test(solve_report LABEL errors
+         COMMAND bash ${SCRIPTS}/solve_report.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case1/Case1.txt)
 sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
          $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
          ${SPH_CASES}/Case1/Case1.txt)
+
+# ---- the ecosystem (issue 6): one file per part
+include(${CMAKE_CURRENT_SOURCE_DIR}/hdf5_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/yaml_tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/octave_tests.cmake OPTIONAL)

@@ -1,0 +1,459 @@
+#include "io_h5.h"
+
+#include <errno.h>
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+const struct io_h5_dataset io_h5_datasets[IO_H5_NDATASETS] = {
+    {"position", 2, {PART_X, PART_Z}}, {"velocity", 2, {PART_U, PART_W}},
+    {"density", 1, {PART_RHO, 0}},     {"pressure", 1, {PART_P, 0}},
+    {"mass", 1, {PART_M, 0}},
+};
+
+struct io_h5 {
+    hid_t file;
+    char *path, *tmp;
+    int nb, nbf;
+    void *buf; /* gather buffer: 2 reals per particle */
+    size_t buf_n;
+};
+
+/* HDF5 prints its own error stack by default; messages are ours. */
+static void quiet_hdf5(void) { H5Eset_auto2(H5E_DEFAULT, NULL, NULL); }
+
+static enum sph_status h5fail(struct sph_err *err, const char *path, const char *what)
+{
+    return sph_fail(err, SPH_EFAIL, "%s: HDF5: cannot %s", path, what);
+}
+
+static int put_attr(hid_t loc, const char *name, hid_t file_type, hid_t mem_type, const void *v)
+{
+    hid_t space = H5Screate(H5S_SCALAR);
+    if (H5Aexists(loc, name) > 0)
+        H5Adelete(loc, name);
+    hid_t a = H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT);
+    int ok = a >= 0 && H5Awrite(a, mem_type, v) >= 0;
+    if (a >= 0)
+        H5Aclose(a);
+    H5Sclose(space);
+    return ok;
+}
+
+static int put_string(hid_t loc, const char *name, const char *s)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, strlen(s) + 1);
+    H5Tset_strpad(t, H5T_STR_NULLTERM);
+    int ok = put_attr(loc, name, t, t, s);
+    H5Tclose(t);
+    return ok;
+}
+
+static int put_int(hid_t loc, const char *name, int v)
+{
+    return put_attr(loc, name, H5T_STD_I32LE, H5T_NATIVE_INT, &v);
+}
+
+static int put_double(hid_t loc, const char *name, double v)
+{
+    return put_attr(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v);
+}
+
+static int put_indat(hid_t loc, const struct sph_indat *d)
+{
+    int ok = 1;
+    for (int i = 0; i < IO_INDAT_NFIELDS; i++) {
+        const struct io_field *f = &io_indat_fields[i];
+        const char *v = (const char *)d + f->offset;
+        switch (f->type) {
+        case IO_INT: ok &= put_attr(loc, f->key, H5T_STD_I32LE, H5T_NATIVE_INT, v); break;
+        case IO_F32: ok &= put_attr(loc, f->key, H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, v); break;
+        case IO_F64: ok &= put_attr(loc, f->key, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v); break;
+        }
+    }
+    return ok;
+}
+
+enum sph_status io_h5_create(struct io_h5 **hp, const char *path, const struct io_h5_info *info,
+                             int append, struct sph_err *err)
+{
+    quiet_hdf5();
+    struct io_h5 *h = calloc(1, sizeof *h);
+    size_t len = strlen(path);
+    if (!h || !(h->path = strdup(path)) || !(h->tmp = malloc(len + 9))) {
+        if (h)
+            free(h->path);
+        free(h);
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", path);
+    }
+    snprintf(h->tmp, len + 9, "%s.partial", path);
+    h->nb = info->nb;
+    h->nbf = info->nbf;
+    h->file = -1;
+    if (append) {
+        /* a restart adds to the run's file (or to the file of a run that
+         * was interrupted) */
+        if (access(path, F_OK) == 0 && rename(path, h->tmp) != 0) {
+            enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: cannot rename to %s: %s", path,
+                                          h->tmp, strerror(errno));
+            free(h->path), free(h->tmp), free(h);
+            return st;
+        }
+        if (access(h->tmp, F_OK) == 0)
+            h->file = H5Fopen(h->tmp, H5F_ACC_RDWR, H5P_DEFAULT);
+    }
+    if (h->file < 0)
+        h->file = H5Fcreate(h->tmp, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (h->file < 0) {
+        enum sph_status st = h5fail(err, h->tmp, "create the file");
+        free(h->path), free(h->tmp), free(h);
+        return st;
+    }
+    int ok = put_int(h->file, "np", info->np) && put_int(h->file, "nb", info->nb) &&
+             put_int(h->file, "nbf", info->nbf);
+    if (info->code_version)
+        ok = ok && put_string(h->file, "code_version", info->code_version);
+    if (info->git_revision)
+        ok = ok && put_string(h->file, "git_revision", info->git_revision);
+    if (info->build_mode)
+        ok = ok && put_string(h->file, "build_mode", info->build_mode);
+    if (info->precision)
+        ok = ok && put_string(h->file, "precision", info->precision);
+    if (info->indat)
+        ok = ok && put_indat(h->file, info->indat);
+    if (!ok || H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0) {
+        struct sph_err e2;
+        io_h5_close(h, append, &e2); /* a restart's file is kept */
+        return h5fail(err, path, "write the file attributes");
+    }
+    *hp = h;
+    return SPH_OK;
+}
+
+/* A dataset of n rows of ncomp values, with its units and description. */
+static int put_dataset(hid_t group, const char *name, size_t n, int ncomp, hid_t file_type,
+                       hid_t mem_type, const void *data, const char *units, const char *desc)
+{
+    hsize_t dims[2] = {n, (hsize_t)ncomp};
+    hid_t space = H5Screate_simple(ncomp > 1 ? 2 : 1, dims, NULL);
+    hid_t d = H5Dcreate2(group, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int ok = d >= 0 && H5Dwrite(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+    if (ok && units)
+        ok = put_string(d, "units", units);
+    if (ok && desc)
+        ok = put_string(d, "description", desc);
+    if (d >= 0)
+        H5Dclose(d);
+    H5Sclose(space);
+    return ok;
+}
+
+enum sph_status io_h5_write(struct io_h5 *h, const struct io_h5_meta *meta, size_t n,
+                            const struct io_col cols[IO_PART_NCOL], const int *slot,
+                            const int *in_domain, struct sph_err *err)
+{
+    if (h->buf_n < n) {
+        void *b = realloc(h->buf, (n ? n : 1) * 2 * sizeof(double));
+        if (!b)
+            return sph_fail(err, SPH_EFAIL, "%s: out of memory", h->path);
+        h->buf = b;
+        h->buf_n = n;
+    }
+    char gname[32];
+    snprintf(gname, sizeof gname, "snapshot_%04d", meta->number);
+    if (H5Lexists(h->file, gname, H5P_DEFAULT) > 0)
+        H5Ldelete(h->file, gname, H5P_DEFAULT); /* rewritten by a restart */
+    hid_t g = H5Gcreate2(h->file, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0)
+        return h5fail(err, h->path, "create a snapshot group");
+    long long step = meta->step;
+    int ok = put_double(g, "time", meta->time) && put_double(g, "dt", meta->dt) &&
+             put_attr(g, "step", H5T_STD_I64LE, H5T_NATIVE_LLONG, &step);
+    for (int s = 0; ok && s < IO_H5_NDATASETS; s++) {
+        const struct io_h5_dataset *ds = &io_h5_datasets[s];
+        const int c0 = ds->col[0];
+        const int single = cols[c0].f != NULL;
+        char units[64], desc[96];
+        if (ds->ncol == 2) {
+            snprintf(units, sizeof units, "%s", io_part_columns[c0].unit);
+            snprintf(desc, sizeof desc, "%s, %s", io_part_columns[c0].desc,
+                     io_part_columns[ds->col[1]].desc);
+        } else {
+            snprintf(units, sizeof units, "%s", io_part_columns[c0].unit);
+            snprintf(desc, sizeof desc, "%s", io_part_columns[c0].desc);
+        }
+        for (int j = 0; j < ds->ncol; j++) {
+            const struct io_col *c = &cols[ds->col[j]];
+            if (single) {
+                float *b = h->buf;
+                for (size_t k = 0; k < n; k++)
+                    b[k * (size_t)ds->ncol + (size_t)j] = c->f[slot ? (size_t)slot[k] : k];
+            } else {
+                double *b = h->buf;
+                for (size_t k = 0; k < n; k++) {
+                    size_t i = slot ? (size_t)slot[k] : k;
+                    b[k * (size_t)ds->ncol + (size_t)j] = c->d ? c->d[i] : (double)c->f[i];
+                }
+            }
+        }
+        ok = put_dataset(g, ds->name, n, ds->ncol, single ? H5T_IEEE_F32LE : H5T_IEEE_F64LE,
+                         single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE, h->buf, units, desc);
+    }
+    if (ok) {
+        int8_t *kind = h->buf;
+        for (size_t k = 0; k < n; k++)
+            kind[k] = (int8_t)((long)k < h->nbf  ? IO_H5_FIXED
+                               : (long)k < h->nb ? IO_H5_MOVING
+                                                 : IO_H5_FLUID);
+        ok = put_dataset(g, "kind", n, 1, H5T_STD_I8LE, H5T_NATIVE_INT8, kind, NULL,
+                         "0 fixed boundary, 1 moving boundary, 2 fluid");
+    }
+    if (ok) {
+        uint8_t *out = h->buf;
+        for (size_t k = 0; k < n; k++)
+            out[k] = in_domain ? !in_domain[slot ? (size_t)slot[k] : k] : 0;
+        ok = put_dataset(g, "out_of_domain", n, 1, H5T_STD_U8LE, H5T_NATIVE_UINT8, out, NULL,
+                         "1 = the particle left the domain");
+    }
+    H5Gclose(g);
+    /* flushed after each snapshot: an interrupted run keeps what it wrote */
+    if (!ok || H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
+        return h5fail(err, h->tmp, "write a snapshot");
+    return SPH_OK;
+}
+
+enum sph_status io_h5_close(struct io_h5 *h, int keep, struct sph_err *err)
+{
+    if (!h)
+        return SPH_OK;
+    enum sph_status st = SPH_OK;
+    if (H5Fclose(h->file) < 0 && keep)
+        st = h5fail(err, h->tmp, "close the file");
+    if (keep && !st && rename(h->tmp, h->path) != 0)
+        st = sph_fail(err, SPH_EFAIL, "%s: cannot rename to %s: %s", h->tmp, h->path,
+                      strerror(errno));
+    if (!keep || st)
+        remove(h->tmp);
+    free(h->buf);
+    free(h->path);
+    free(h->tmp);
+    free(h);
+    return st;
+}
+
+/* ---- reading */
+
+struct io_h5_reader {
+    hid_t file;
+    char *path;
+    size_t n;
+    struct io_h5_snapshot_info *snap;
+};
+
+static int get_attr(hid_t loc, const char *name, hid_t mem_type, void *v)
+{
+    if (H5Aexists(loc, name) <= 0)
+        return 0;
+    hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+    int ok = a >= 0 && H5Aread(a, mem_type, v) >= 0;
+    if (a >= 0)
+        H5Aclose(a);
+    return ok;
+}
+
+static int by_number(const void *a, const void *b)
+{
+    const struct io_h5_snapshot_info *x = a, *y = b;
+    return (x->number > y->number) - (x->number < y->number);
+}
+
+enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sph_err *err)
+{
+    quiet_hdf5();
+    if (access(path, R_OK) != 0)
+        return sph_fail(err, SPH_EINPUT, "%s: cannot open: %s", path, strerror(errno));
+    if (H5Fis_hdf5(path) <= 0)
+        return sph_fail(err, SPH_EINPUT, "%s: not an HDF5 file", path);
+    struct io_h5_reader *r = calloc(1, sizeof *r);
+    if (!r || !(r->path = strdup(path))) {
+        free(r);
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", path);
+    }
+    r->file = -1;
+    r->file = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (r->file < 0) {
+        io_h5_reader_close(r);
+        return sph_fail(err, SPH_EINPUT, "%s: HDF5: cannot open the file", path);
+    }
+    H5G_info_t gi;
+    if (H5Gget_info(r->file, &gi) < 0 || !(r->snap = calloc(gi.nlinks + 1, sizeof *r->snap))) {
+        io_h5_reader_close(r);
+        return h5fail(err, path, "list the snapshots");
+    }
+    enum sph_status st = SPH_OK;
+    for (hsize_t i = 0; i < gi.nlinks && !st; i++) {
+        char name[64];
+        if (H5Lget_name_by_idx(r->file, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
+                               H5P_DEFAULT) < 0)
+            continue;
+        int number;
+        char extra;
+        if (sscanf(name, "snapshot_%d%c", &number, &extra) != 1)
+            continue;
+        struct io_h5_snapshot_info *s = &r->snap[r->n];
+        s->number = number;
+        hid_t g = H5Gopen2(r->file, name, H5P_DEFAULT);
+        long long step = 0;
+        int ok = g >= 0 && get_attr(g, "time", H5T_NATIVE_DOUBLE, &s->time) &&
+                 get_attr(g, "dt", H5T_NATIVE_DOUBLE, &s->dt) &&
+                 get_attr(g, "step", H5T_NATIVE_LLONG, &step);
+        s->step = (long)step;
+        hid_t d = ok ? H5Dopen2(g, "density", H5P_DEFAULT) : -1;
+        if (d >= 0) {
+            hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
+            hsize_t dims[2] = {0, 0};
+            ok = H5Sget_simple_extent_ndims(sp) == 1 && H5Sget_simple_extent_dims(sp, dims, NULL) == 1;
+            s->n = (size_t)dims[0];
+            s->real_bytes = (int)H5Tget_size(t);
+            H5Tclose(t);
+            H5Sclose(sp);
+            H5Dclose(d);
+        } else {
+            ok = 0;
+        }
+        if (g >= 0)
+            H5Gclose(g);
+        if (!ok)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s: %s: expected the attributes time, dt, step and a density "
+                          "dataset",
+                          path, name);
+        r->n++;
+    }
+    if (st) {
+        io_h5_reader_close(r);
+        return st;
+    }
+    qsort(r->snap, r->n, sizeof *r->snap, by_number);
+    *rp = r;
+    return SPH_OK;
+}
+
+void io_h5_file_info(const struct io_h5_reader *r, int *np, int *nb, int *nbf)
+{
+    *np = *nb = *nbf = -1;
+    get_attr(r->file, "np", H5T_NATIVE_INT, np);
+    get_attr(r->file, "nb", H5T_NATIVE_INT, nb);
+    get_attr(r->file, "nbf", H5T_NATIVE_INT, nbf);
+}
+
+int io_h5_file_indat(const struct io_h5_reader *r, struct sph_indat *d)
+{
+    memset(d, 0, sizeof *d);
+    for (int i = 0; i < IO_INDAT_NFIELDS; i++) {
+        const struct io_field *f = &io_indat_fields[i];
+        char *v = (char *)d + f->offset;
+        hid_t t = f->type == IO_INT   ? H5T_NATIVE_INT
+                  : f->type == IO_F32 ? H5T_NATIVE_FLOAT
+                                      : H5T_NATIVE_DOUBLE;
+        if (!get_attr(r->file, f->key, t, v))
+            return 0;
+    }
+    return 1;
+}
+
+size_t io_h5_count(const struct io_h5_reader *r) { return r->n; }
+
+const struct io_h5_snapshot_info *io_h5_snapshot(const struct io_h5_reader *r, size_t i)
+{
+    return i < r->n ? &r->snap[i] : NULL;
+}
+
+static int get_dataset(hid_t g, const char *name, size_t n, int ncomp, hid_t mem_type, void *buf)
+{
+    hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
+    if (d < 0)
+        return 0;
+    hid_t sp = H5Dget_space(d);
+    hsize_t dims[2] = {0, 0};
+    int rank = H5Sget_simple_extent_ndims(sp);
+    H5Sget_simple_extent_dims(sp, dims, NULL);
+    int ok = rank == (ncomp > 1 ? 2 : 1) && dims[0] == n && (ncomp == 1 || dims[1] == (hsize_t)ncomp);
+    H5Sclose(sp);
+    ok = ok && H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0;
+    H5Dclose(d);
+    return ok;
+}
+
+enum sph_status io_h5_read(struct io_h5_reader *r, size_t i, struct io_part *p, int8_t **kind,
+                           uint8_t **out, struct sph_err *err)
+{
+    const struct io_h5_snapshot_info *s = io_h5_snapshot(r, i);
+    if (!s)
+        return sph_fail(err, SPH_EINPUT, "%s: no snapshot %zu", r->path, i);
+    char gname[32];
+    snprintf(gname, sizeof gname, "snapshot_%04d", s->number);
+    memset(p, 0, sizeof *p);
+    const size_t n = s->n, alloc = n ? n : 1;
+    double *buf = malloc(alloc * 2 * sizeof *buf);
+    int ok = buf != NULL;
+    for (int c = 0; ok && c < IO_PART_NCOL; c++)
+        ok = (p->col[c] = malloc(alloc * sizeof(double))) != NULL;
+    if (kind)
+        ok = ok && (*kind = malloc(alloc)) != NULL;
+    if (out)
+        ok = ok && (*out = malloc(alloc)) != NULL;
+    if (!ok) {
+        free(buf);
+        io_part_free(p);
+        return sph_fail(err, SPH_EFAIL, "%s: out of memory", r->path);
+    }
+    p->n = n;
+    hid_t g = H5Gopen2(r->file, gname, H5P_DEFAULT);
+    const char *bad = NULL;
+    for (int d = 0; !bad && d < IO_H5_NDATASETS; d++) {
+        const struct io_h5_dataset *ds = &io_h5_datasets[d];
+        if (!get_dataset(g, ds->name, n, ds->ncol, H5T_NATIVE_DOUBLE, buf)) {
+            bad = ds->name;
+            break;
+        }
+        for (int j = 0; j < ds->ncol; j++)
+            for (size_t k = 0; k < n; k++)
+                p->col[ds->col[j]][k] = buf[k * (size_t)ds->ncol + (size_t)j];
+    }
+    if (!bad && kind && !get_dataset(g, "kind", n, 1, H5T_NATIVE_INT8, *kind))
+        bad = "kind";
+    if (!bad && out && !get_dataset(g, "out_of_domain", n, 1, H5T_NATIVE_UINT8, *out))
+        bad = "out_of_domain";
+    if (g >= 0)
+        H5Gclose(g);
+    free(buf);
+    if (bad) {
+        io_part_free(p);
+        if (kind) {
+            free(*kind);
+            *kind = NULL;
+        }
+        if (out) {
+            free(*out);
+            *out = NULL;
+        }
+        return sph_fail(err, SPH_EINPUT, "%s: /%s/%s: expected a dataset of %zu rows", r->path,
+                        gname, bad, n);
+    }
+    return SPH_OK;
+}
+
+void io_h5_reader_close(struct io_h5_reader *r)
+{
+    if (!r)
+        return;
+    if (r->file >= 0)
+        H5Fclose(r->file);
+    free(r->snap);
+    free(r->path);
+    free(r);
+}

@@ -1,0 +1,92 @@
+/* The HDF5 time series: one file for a whole run, one group per snapshot.
+ *
+ *   /                      attributes: np, nb, nbf, code_version, git_revision,
+ *                          build_mode, precision, and every INDAT field by its
+ *                          legacy name (io_indat_fields)
+ *   /snapshot_NNNN         NNNN = the number of the matching PART_NNNN;
+ *                          attributes time, step, dt
+ *     position   [n][2]    x, z      (the PART columns, io_part_columns,
+ *     velocity   [n][2]    u, w       give units and descriptions)
+ *     density    [n]
+ *     pressure   [n]
+ *     mass       [n]
+ *     kind       [n] int8  0 fixed boundary, 1 moving boundary, 2 fluid
+ *     out_of_domain [n] uint8  1 = removed from the domain
+ *
+ * Rows are in case order (as in PART files). Real datasets keep the
+ * writer's precision (float or double). */
+#ifndef SPH_IO_H5_H
+#define SPH_IO_H5_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "io_indat.h"
+#include "io_part.h"
+#include "sph_error.h"
+
+enum io_h5_kind { IO_H5_FIXED = 0, IO_H5_MOVING = 1, IO_H5_FLUID = 2 };
+
+/* One dataset of a snapshot: its name and the PART columns it holds. */
+struct io_h5_dataset {
+    const char *name;
+    int ncol;
+    int col[2];
+};
+#define IO_H5_NDATASETS 5
+extern const struct io_h5_dataset io_h5_datasets[IO_H5_NDATASETS];
+
+struct io_h5_info {
+    int np, nb, nbf;
+    const struct sph_indat *indat; /* NULL: no option attributes */
+    const char *code_version, *git_revision, *build_mode, *precision;
+};
+
+struct io_h5_meta {
+    int number; /* the PART number */
+    double time, dt;
+    long step;
+};
+
+struct io_h5;
+
+/* Creates path (truncating), written under path + ".partial" until
+ * io_h5_close renames it; with `append`, an existing file is reopened
+ * and snapshots are added to it (a restart). */
+enum sph_status io_h5_create(struct io_h5 **h, const char *path, const struct io_h5_info *info,
+                             int append, struct sph_err *err);
+/* Writes one snapshot: rows k = 0 .. n-1 take element slot[k] of each
+ * column (slot NULL: element k); in_domain (may be NULL: all inside) is
+ * indexed like the columns, nonzero inside. The file is flushed after. */
+enum sph_status io_h5_write(struct io_h5 *h, const struct io_h5_meta *meta, size_t n,
+                            const struct io_col cols[IO_PART_NCOL], const int *slot,
+                            const int *in_domain, struct sph_err *err);
+/* Closes the file and gives it its final name. Without `keep`, the
+ * file is removed instead (a failed conversion). */
+enum sph_status io_h5_close(struct io_h5 *h, int keep, struct sph_err *err);
+
+/* Reading. */
+struct io_h5_snapshot_info {
+    int number;
+    double time, dt;
+    long step;
+    size_t n;
+    int real_bytes; /* 4 or 8: the precision of the real datasets */
+};
+
+struct io_h5_reader;
+enum sph_status io_h5_open(struct io_h5_reader **r, const char *path, struct sph_err *err);
+/* File attributes; *indat is filled when the file has them all (returns
+ * whether). */
+void io_h5_file_info(const struct io_h5_reader *r, int *np, int *nb, int *nbf);
+int io_h5_file_indat(const struct io_h5_reader *r, struct sph_indat *indat);
+size_t io_h5_count(const struct io_h5_reader *r);
+/* Snapshot i (0 .. count-1, in ascending number). */
+const struct io_h5_snapshot_info *io_h5_snapshot(const struct io_h5_reader *r, size_t i);
+/* Reads snapshot i as PART columns (in double), kind and out-of-domain
+ * flags (kind and out may be NULL; otherwise malloc'ed arrays of n). */
+enum sph_status io_h5_read(struct io_h5_reader *r, size_t i, struct io_part *p, int8_t **kind,
+                           uint8_t **out, struct sph_err *err);
+void io_h5_reader_close(struct io_h5_reader *r);
+
+#endif

@@ -1,0 +1,164 @@
+#include "report.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "parallel.h"
+#include "sph_version.h"
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static const char *kernel_name(int k)
+{
+    switch (k) {
+    case KERNEL_GAUSSIAN: return "Gaussian";
+    case KERNEL_QUADRATIC: return "quadratic";
+    case KERNEL_CUBIC: return "cubic spline";
+    case KERNEL_WENDLAND: return "Wendland quintic";
+    }
+    return "?";
+}
+
+static const char *filter_name(int f)
+{
+    return f == FILTER_SHEPARD ? "Shepard" : f == FILTER_MLS ? "MLS" : "none";
+}
+
+void report_start(struct sph_run *run, const char *dir)
+{
+    struct sph_report *r = &run->report;
+    r->t0 = r->last = wall_now();
+    r->first_step = r->last_step = run->itime;
+    r->last_time = (double)run->time;
+    r->tty = !run->quiet && isatty(fileno(run->log));
+    if (run->quiet)
+        return;
+    const struct sph_params *k = &run->par;
+    const struct sph_indat *d = &run->indat;
+    FILE *o = run->log;
+    fprintf(o, "sphsolve %s (%s): %s\n", SPH_VERSION_STRING, SPH_GIT_REVISION, dir);
+    fprintf(o, "  particles  np = %d: %d fixed boundary, %d moving boundary, %d fluid\n", k->np,
+            k->nbf, k->nb - k->nbf, k->np - k->nb);
+    fprintf(o, "  physics    %s kernel, h = %.6g m; predictor-corrector; density filter %s",
+            kernel_name(run->opt.kernel), (double)k->h, filter_name(run->opt.density_filter));
+    if (run->opt.density_filter)
+        fprintf(o, " every %d steps", run->opt.filter_period);
+    fprintf(o, ";\n             artificial viscosity alpha = %.6g; Tait EoS, rho0 = %.6g kg/m^3, "
+               "gamma = %.6g, c0 = %.6g m/s;\n             dynamic boundaries",
+            (double)k->viscos_val, (double)k->rho0, (double)k->gamma, (double)k->cs0);
+    if (run->opt.dbc_period > 1)
+        fprintf(o, " (density correction every %d steps)", run->opt.dbc_period);
+    fprintf(o, "%s\n", run->gate.on ? "; moving gate" : "");
+    fprintf(o, "  time       dt = %.6g s (%s), tmax = %.6g s, output every %.6g s%s\n",
+            (double)run->dt, k->variable_dt ? "variable" : "fixed", (double)k->tmax,
+            (double)k->out, run->itime ? " (restart)" : "");
+    if (k->variable_dt)
+        fprintf(o, "             CFL number %.6g\n", (double)k->cfl);
+    fprintf(o, "  build      %s arithmetic, %s, %d thread(s)\n", SPH_REAL_NAME,
+            SPH_SPECIALISED ? "specialised to its sph_options.h" : "options read from INDAT",
+            sph_threads());
+    fprintf(o, "  output     %s%sDT, ENERGY, RESTART, EPART\n",
+            run->out_legacy ? "PART_nnnn, " : "", run->out_hdf5 ? "PART.h5 + PART.xmf, " : "");
+    if (run->verbose) {
+        fprintf(o, "  INDAT:\n");
+        for (int i = 0; i < IO_INDAT_NFIELDS; i++) {
+            const struct io_field *f = &io_indat_fields[i];
+            fprintf(o, "    %-20s %-14.9g %s%s%s%s\n", f->key, io_value(f, d), f->desc,
+                    f->unit[0] ? " [" : "", f->unit, f->unit[0] ? "]" : "");
+        }
+    }
+    fflush(o);
+}
+
+static void bar(struct sph_run *run, double now)
+{
+    struct sph_report *r = &run->report;
+    const double frac = run->par.tmax > 0 ? (double)run->time / (double)run->par.tmax : 0;
+    const double f = frac < 0 ? 0 : frac > 1 ? 1 : frac;
+    const double dt_wall = now - r->last;
+    const double rate = dt_wall > 0 ? (double)(run->itime - r->last_step) / dt_wall : 0;
+    char b[31];
+    int full = (int)(f * 30);
+    for (int i = 0; i < 30; i++)
+        b[i] = i < full ? '#' : '.';
+    b[30] = '\0';
+    fprintf(run->log, "\r[%s] %5.1f%%  t = %-10.5g of %.5g s  step %-8ld %7.0f steps/s", b,
+            100 * f, (double)run->time, (double)run->par.tmax, run->itime, rate);
+    const double sim_rate = dt_wall > 0 ? ((double)run->time - r->last_time) / dt_wall : 0;
+    if (sim_rate > 0 && f < 1)
+        fprintf(run->log, "  ETA %5.0f s ", ((double)run->par.tmax - (double)run->time) / sim_rate);
+    else
+        fputs("              ", run->log);
+    fflush(run->log);
+    r->last = now;
+    r->last_step = run->itime;
+    r->last_time = (double)run->time;
+    r->bar_shown = 1;
+}
+
+void report_step(struct sph_run *run)
+{
+    struct sph_report *r = &run->report;
+    /* the clock is read every 32 steps, the bar drawn twice a second */
+    if (!r->tty || (run->itime & 31))
+        return;
+    double now = wall_now();
+    if (now - r->last >= 0.5)
+        bar(run, now);
+}
+
+static void clear_bar(struct sph_run *run)
+{
+    if (run->report.bar_shown) {
+        fputs("\r\033[K", run->log);
+        run->report.bar_shown = 0;
+    }
+}
+
+void report_output(struct sph_run *run, const char *what)
+{
+    struct sph_report *r = &run->report;
+    if (run->quiet || (r->tty && !run->verbose))
+        return;
+    clear_bar(run);
+    double wall = wall_now() - r->t0;
+    fprintf(run->log, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what,
+            (double)run->time, run->itime, (double)run->dt, wall);
+    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
+        double frac = (double)run->time / (double)run->par.tmax;
+        if (frac > 0 && frac < 1)
+            fprintf(run->log, "  ETA %.0f s", wall * (1 - frac) / frac);
+    }
+    fputc('\n', run->log);
+    fflush(run->log);
+}
+
+void report_summary(struct sph_run *run, const char *dir, int failed)
+{
+    clear_bar(run);
+    if (run->quiet)
+        return;
+    const double wall = wall_now() - run->report.t0;
+    const long steps = run->itime - run->report.first_step;
+    FILE *o = run->log;
+    if (!failed)
+        fprintf(o, "done: %ld steps to t = %.9g s in %.1f s (%.3g particle-steps/s); %ld "
+                   "particle(s) left the domain; %d PART outputs, %zu files written in %s\n",
+                steps, (double)run->time, wall,
+                wall > 0 ? (double)steps * run->par.np / wall : 0.0, run->removed, run->ngrab,
+                run->nwritten, dir);
+    else
+        fprintf(o, "stopped: after %ld steps at t = %.9g s, %.1f s; %zu files written in %s\n",
+                steps, (double)run->time, wall, run->nwritten, dir);
+    if (run->verbose)
+        for (size_t i = 0; i < run->nwritten; i++)
+            fprintf(o, "  %s\n", run->written[i]);
+    fflush(o);
+}

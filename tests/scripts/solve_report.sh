@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# solve_report.sh SPHGEN SPHSOLVE CASEFILE: what sphsolve prints. Not on a
+# terminal: the resolved options, one line per output and the summary;
+# --quiet: nothing; --verbose: every INDAT value and the files written; on a
+# terminal (script(1) gives it one): a progress bar with steps/s and ETA,
+# no per-output lines.
+set -u
+sphgen=$1 sphsolve=$2 input=$3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+mkdir "$work/run"
+(cd "$work/run" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
+sed -i "31s/.*/0.07/" "$work/run/INDAT"
+cp -r "$work/run" "$work/clean"
+fresh() { rm -rf "$work/run" && cp -r "$work/clean" "$work/run"; }
+has() { # has FILE REGEX WHAT
+    grep -qE -- "$2" "$1" || { echo "FAIL: $3: no /$2/ in:"; sed 's/^/    /' "$1" | head -40; fail=1; }
+}
+
+"$sphsolve" -t 1 "$work/run" > "$work/plain" 2>&1 || { echo "FAIL: plain run"; fail=1; }
+has "$work/plain" '^  particles  np = 5123: [0-9]+ fixed boundary, 0 moving boundary, [0-9]+ fluid$' "options: particles"
+has "$work/plain" '^  physics    Wendland quintic kernel, h = ' "options: kernel"
+has "$work/plain" 'density filter MLS every 30 steps' "options: filter"
+has "$work/plain" '^  time       dt = .*, tmax = 0.07 s, output every 0.02 s' "options: time"
+has "$work/plain" '^  build      double arithmetic|^  build      single arithmetic' "options: build"
+has "$work/plain" '^PART_0001  +t = ' "a line per output"
+has "$work/plain" '^PART_0003  +t = ' "a line per output"
+has "$work/plain" '^done: [0-9]+ steps to t = 0.070[0-9]* s in [0-9.]+ s \([0-9.e+]+ particle-steps/s\); 0 particle\(s\) left the domain; 3 PART outputs, [0-9]+ files written' "summary"
+grep -q $'\r' "$work/plain" && { echo "FAIL: carriage returns (a progress bar) in a log"; fail=1; }
+
+fresh
+"$sphsolve" -q -t 1 "$work/run" > "$work/quiet" 2>&1 || { echo "FAIL: --quiet run"; fail=1; }
+[ -s "$work/quiet" ] && { echo "FAIL: --quiet printed: $(head -3 "$work/quiet")"; fail=1; }
+
+fresh
+"$sphsolve" -v -t 1 "$work/run" > "$work/verbose" 2>&1 || { echo "FAIL: --verbose run"; fail=1; }
+has "$work/verbose" '^    i_kernel +5 ' "verbose: INDAT values"
+has "$work/verbose" '^    tmax +0.0700000003 |^    tmax +0.07 ' "verbose: INDAT tmax"
+has "$work/verbose" '^  PART_0003$' "verbose: files written"
+has "$work/verbose" '^  ENERGY$' "verbose: files written"
+
+fresh
+# a terminal: the bar is redrawn in place (at most twice a second, so
+# slow it down with one thread and a longer run)
+sed -i "31s/.*/0.3/" "$work/run/INDAT"
+script -qec "'$sphsolve' -t 1 '$work/run'" /dev/null > "$work/tty" 2>&1 || { echo "FAIL: run on a terminal"; fail=1; }
+has "$work/tty" $'\r\\[[#.]{30}\\] +[0-9.]+%  t = ' "terminal: progress bar"
+has "$work/tty" 'steps/s' "terminal: steps/s"
+has "$work/tty" 'ETA +[0-9]+ s' "terminal: ETA"
+has "$work/tty" 'done: [0-9]+ steps' "terminal: summary"
+grep -qE '^PART_0001  +t = ' "$work/tty" && { echo "FAIL: terminal: per-output lines beside the bar"; fail=1; }
+[ $fail -eq 0 ] && echo "ok: options, progress lines, summary, --quiet, --verbose, terminal bar"
+exit $fail
