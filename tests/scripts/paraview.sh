@@ -2,12 +2,12 @@
 # paraview.sh SPHGEN SPHSOLVE SPHCONVERT CASEFILE TMAX: ParaView's pvpython
 # opens the XDMF index and the .pvd series of a short run and reads the
 # right number of points and time steps. Skipped (77) without pvpython
-# (Debian: apt-get install paraview).
+# (Debian: apt-get install paraview python3-paraview).
 set -u
 sphgen=$1 sphsolve=$2 sphconvert=$3 input=$4 tmax=$5
 here=$(dirname "$0")
 pvpython=$(command -v pvpython || true)
-[ -n "$pvpython" ] || { echo "SKIP: pvpython not installed (Debian: apt-get install paraview)"; exit 77; }
+[ -n "$pvpython" ] || { echo "SKIP: pvpython not installed (Debian: apt-get install paraview python3-paraview)"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir "$work/run"

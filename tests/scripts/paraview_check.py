@@ -21,10 +21,20 @@ for t in (times[0], times[-1]) if times else ():
     if n != npoints:
         print("FAIL: %s at t = %g: %d points, expected %d" % (path, t, n, npoints))
         fail = 1
-    names = [reader.PointData.keys()]
-    if "density" not in reader.PointData.keys():
-        print("FAIL: %s: no density array (arrays: %s)" % (path, names))
-        fail = 1
+    names = list(reader.PointData.keys())
+    for want in ("velocity", "density", "pressure", "kind"):
+        if want not in names:
+            print("FAIL: %s: no %s array (arrays: %s)" % (path, want, names))
+            fail = 1
+    if "density" in names:
+        # water at rest is near 1000 kg/m^3: a misread array is far off
+        lo, hi = reader.PointData["density"].GetRange()
+        if not (900.0 < lo <= hi < 1100.0):
+            print("FAIL: %s at t = %g: density range [%g, %g]" % (path, t, lo, hi))
+            fail = 1
+if any(b <= a for a, b in zip(times, times[1:])):
+    print("FAIL: %s: times not increasing: %s" % (path, times))
+    fail = 1
 if not fail:
     print("ok: %s: %d time steps of %d points" % (path, len(times), npoints))
 sys.exit(fail)
