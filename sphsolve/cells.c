@@ -43,6 +43,11 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
             return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
         c->start[k] = s;
     }
+    /* the sort's counts live as long as the grid, so sorting allocates nothing */
+    int *count = realloc(c->sort_count, (cap + 2) * sizeof *count);
+    if (!count)
+        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+    c->sort_count = count;
     c->cap = cap;
     return SPH_OK;
 }
@@ -127,7 +132,8 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     c->ncz_ini = c->ncz;
     c->nct_ini = c->nct;
     c->cell_of = malloc((n ? n : 1) * sizeof *c->cell_of);
-    if (!c->cell_of)
+    c->sort_order = malloc((n ? n : 1) * sizeof *c->sort_order);
+    if (!c->cell_of || !c->sort_order)
         return sph_fail(err, SPH_EFAIL, "out of memory");
     /* fixed boundary particles are binned once */
     for (size_t i = 0; i < (size_t)k->nbf; i++) {
@@ -190,13 +196,9 @@ static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last
     const size_t m = last - first;
     if (m < 2)
         return SPH_OK;
-    int *count = calloc((size_t)c->nct + 2, sizeof *count);
-    int *order = calloc(m, sizeof *order);
-    if (!count || !order) {
-        free(count);
-        free(order);
-        return sph_fail(err, SPH_EFAIL, "out of memory while sorting particles");
-    }
+    (void)err;
+    int *count = c->sort_count, *order = c->sort_order;
+    memset(count, 0, ((size_t)c->nct + 2) * sizeof *count);
     /* key: the cell, or nct for particles outside the lists */
     for (size_t s = first; s < last; s++)
         count[(c->cell_of[s] >= 0 ? c->cell_of[s] : c->nct) + 1]++;
@@ -207,8 +209,6 @@ static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last
     particles_permute(&run->p, first, last, order);
     for (size_t s = first; s < last; s++)
         c->cell_of[s] = run->p.flag[s] ? cell_of_particle(run, s) : -1;
-    free(count);
-    free(order);
     return SPH_OK;
 }
 #endif
@@ -282,5 +282,7 @@ void cells_free(struct sph_cells *c)
             free(c->view[k][f]);
     }
     free(c->cell_of);
+    free(c->sort_count);
+    free(c->sort_order);
     memset(c, 0, sizeof *c);
 }

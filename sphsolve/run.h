@@ -80,6 +80,8 @@ struct sph_cells {
     sph_real *view[2][VIEW_FIELDS];
     int boundary_nct;         /* the grid size the boundary lists were built for */
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
+    int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */
+    int *sort_order;          /* and its new order of the slots (one per particle) */
     size_t list_cap[2];
 };
 
