@@ -1,10 +1,10 @@
 #include "case_legacy.h"
 
-#include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "case_check.h"
 #include "ld_reader.h"
 
 struct rd {
@@ -115,15 +115,32 @@ static enum sph_status bad_real(struct rd *x, const char *field, const char *wha
                     field, what, v);
 }
 
-/* Reals must be finite everywhere; positive where a size is asked for. */
+/* A shared check (case_check.h) that returned what was expected refuses v. */
+static enum sph_status chk_int(struct rd *x, const char *field, const char *what, int v)
+{
+    return what ? bad_int(x, field, what, v) : SPH_OK;
+}
+
+static enum sph_status chk_real(struct rd *x, const char *field, const char *what, double v)
+{
+    return what ? bad_real(x, field, what, v) : SPH_OK;
+}
+
 static enum sph_status finite(struct rd *x, const char *field, double v)
 {
-    return isfinite(v) ? SPH_OK : bad_real(x, field, "a finite number", v);
+    return chk_real(x, field, case_check_finite(v), v);
 }
 
 static enum sph_status positive(struct rd *x, const char *field, double v)
 {
-    return isfinite(v) && v > 0 ? SPH_OK : bad_real(x, field, "a number > 0", v);
+    return chk_real(x, field, case_check_positive(v), v);
+}
+
+/* A warning (case_check.h) when the text is not NULL. */
+static void warn_if(struct rd *x, const char *text)
+{
+    if (text)
+        warn(x, x->line, "%s", text);
 }
 
 /* ------------------------------------------------------------------ */
@@ -147,14 +164,9 @@ static enum sph_status read_rect(struct rd *x, struct case_obstacle *o)
 {
     struct sph_case *c = x->c;
     TRY(rd_int(x, "obstacle kind", &o->kind));
-    if (c->boundary == 1 && o->kind == 1)
-        return bad_int(x, "obstacle kind", "2 (hollow): solid obstacles need dynamic boundaries",
-                       o->kind);
-    if (o->kind != 1 && o->kind != 2)
-        return bad_int(x, "obstacle kind", "1 (solid) or 2 (hollow)", o->kind);
+    TRY(chk_int(x, "obstacle kind", case_check_obstacle_kind(c->boundary, o->kind), o->kind));
     TRY(rd_int(x, "obstacle point density (ndens)", &o->ndens));
-    if (o->ndens < 1)
-        return bad_int(x, "obstacle point density (ndens)", "an integer >= 1", o->ndens);
+    TRY(chk_int(x, "obstacle point density (ndens)", case_check_ndens(o->ndens), o->ndens));
     TRY(rd_2f64(x, "obstacle XMin", &o->xmin, "obstacle XMax", &o->xmax));
     TRY(finite(x, "obstacle XMin", o->xmin));
     TRY(finite(x, "obstacle XMax", o->xmax));
@@ -194,12 +206,11 @@ static enum sph_status read_obstacles(struct rd *x, int *answer)
             return sph_fail(x->err, SPH_EFAIL, "out of memory");
         TRY(rd_int(x, "obstacle shape", &o->shape));
         o->line = x->line;
+        TRY(chk_int(x, "obstacle shape", case_check_obstacle_shape(o->shape), o->shape));
         if (o->shape == OBST_RECT)
             TRY(read_rect(x, o));
-        else if (o->shape == OBST_TRAPEZOID)
-            TRY(read_trapezoid(x, o));
         else
-            return bad_int(x, "obstacle shape", "1 (rectangular) or 2 (trapezoid)", o->shape);
+            TRY(read_trapezoid(x, o));
         c->last_obstacle_shape = o->shape;
         TRY(rd_int(x, "add another obstacle", &more));
     }
@@ -214,9 +225,7 @@ static enum sph_status read_wavemaker(struct rd *x)
         return sph_fail(x->err, SPH_EFAIL, "out of memory");
     TRY(rd_int(x, "paddle type", &w->type));
     w->line = x->line;
-    if (w->type < 1 || w->type > 3)
-        return bad_int(x, "paddle type", "1 (piston), 2 (piston-flap) or 3 (prescribed motion)",
-                       w->type);
+    TRY(chk_int(x, "paddle type", case_check_paddle_type(w->type), w->type));
     TRY(rd_f32(x, "paddle mean position (X_PaddleCentre)", &w->x_centre));
     if (w->type == 2) {
         TRY(rd_f32(x, "still-water level at the paddle", &w->swl));
@@ -275,12 +284,7 @@ static enum sph_status read_body(struct rd *x)
         return sph_fail(x->err, SPH_EFAIL, "out of memory");
     TRY(rd_int(x, "floating body type", &b->type));
     b->line = x->line;
-    if (b->type == 4)
-        return bad_int(x, "floating body type",
-                       "1 (square) or 2 (antifer): type 4 is the legacy's 'write your own'",
-                       b->type);
-    if (b->type != BODY_SQUARE && b->type != BODY_ANTIFER)
-        return bad_int(x, "floating body type", "1 (square) or 2 (antifer)", b->type);
+    TRY(chk_int(x, "floating body type", case_check_body_type(b->type), b->type));
     if (b->type == BODY_SQUARE) {
         TRY(rd_2f32(x, "body width", &b->xdim, "body height", &b->zdim));
     } else {
@@ -331,28 +335,20 @@ static enum sph_status read_fill(struct rd *x, struct case_fill *f)
     f->line = x->line;
     TRY(finite(x, "fill XMin", f->xmin));
     TRY(finite(x, "fill XMax", f->xmax));
-    if (f->xmin > f->xmax)
-        warn(x, x->line, "fill XMin %.9g is beyond XMax %.9g: the region adds no "
-                         "particles",
-             f->xmin, f->xmax);
-    const struct sph_case *c = x->c;
-    if (c->geometry == GEOM_BOX && (f->xmax < 0 || f->xmin > c->lx))
-        return sph_fail(x->err, SPH_EINPUT,
-                        "%s:%d: fill XMin, XMax: expected a range that overlaps the box "
-                        "[0, %.9g], got '%.9g, %.9g'",
-                        x->r.name, x->line, (double)c->lx, f->xmin, f->xmax);
+    struct case_text t;
+    warn_if(x, case_warn_fill(0, f->xmin, f->xmax, &t));
+    const char *what = case_check_fill(x->c, 0, f->xmin, f->xmax, &t);
+    if (what)
+        return sph_fail(x->err, SPH_EINPUT, "%s:%d: fill XMin, XMax: expected %s, got '%.9g, %.9g'",
+                        x->r.name, x->line, what, f->xmin, f->xmax);
     TRY(rd_2f64(x, "fill ZMin", &f->zmin, "fill ZMax", &f->zmax));
     TRY(finite(x, "fill ZMin", f->zmin));
     TRY(finite(x, "fill ZMax", f->zmax));
-    if (f->zmin > f->zmax)
-        warn(x, x->line, "fill ZMin %.9g is above ZMax %.9g (rows start at the "
-                         "floor whatever ZMin says, up to ZMax)",
-             f->zmin, f->zmax);
-    if (c->geometry == GEOM_BOX && (f->zmax < 0 || f->zmin > c->lz))
-        return sph_fail(x->err, SPH_EINPUT,
-                        "%s:%d: fill ZMin, ZMax: expected a range that overlaps the box "
-                        "[0, %.9g], got '%.9g, %.9g'",
-                        x->r.name, x->line, (double)c->lz, f->zmin, f->zmax);
+    warn_if(x, case_warn_fill(1, f->zmin, f->zmax, &t));
+    what = case_check_fill(x->c, 1, f->zmin, f->zmax, &t);
+    if (what)
+        return sph_fail(x->err, SPH_EINPUT, "%s:%d: fill ZMin, ZMax: expected %s, got '%.9g, %.9g'",
+                        x->r.name, x->line, what, f->zmin, f->zmax);
     return SPH_OK;
 }
 
@@ -377,8 +373,7 @@ static enum sph_status read_box_fluid(struct rd *x)
     case INIT_SET: {
         int number = 0;
         TRY(rd_int(x, "number of particles", &number));
-        if (number < 0)
-            return bad_int(x, "number of particles", "a count >= 0", number);
+        TRY(chk_int(x, "number of particles", case_check_count(number), number));
         for (int i = 0; i < number; i++) {
             struct case_set_particle *p = CASE_PUSH(c->set_particles);
             if (!p)
@@ -400,7 +395,7 @@ static enum sph_status read_box_fluid(struct rd *x)
         TRY(rd_2f32(x, "drop velocity u", &c->drop.u, "drop velocity w", &c->drop.w));
         break;
     default:
-        return bad_int(x, "initial condition", "1 (set), 2 (fill) or 3 (drop)", c->initial);
+        return chk_int(x, "initial condition", case_check_initial(c->initial), c->initial);
     }
     return SPH_OK;
 }
@@ -414,13 +409,9 @@ static enum sph_status read_periodic(struct rd *x)
     TRY(ld_int(&x->r, "periodic z", &c->periodic[2], x->err));
     end(x);
     static const char *const axis[3] = {"periodic x", "periodic y", "periodic z"};
-    if (c->geometry == GEOM_BEACH && (c->periodic[0] == 1 || c->periodic[2] == 1))
-        return bad_int(x, c->periodic[0] == 1 ? axis[0] : axis[2],
-                       "0: a beach cannot be periodic in x or z", 1);
-    for (int k = 0; k < 3; k++)
-        if (c->periodic[k] != 0 && c->periodic[k] != 1)
-            return bad_int(x, axis[k], "0 or 1", c->periodic[k]);
-    return SPH_OK;
+    const char *what;
+    int k = case_check_periodic(c->geometry, c->periodic, &what);
+    return k < 0 ? SPH_OK : bad_int(x, axis[k], what, c->periodic[k]);
 }
 
 static enum sph_status read_spacing(struct rd *x)
@@ -430,17 +421,15 @@ static enum sph_status read_spacing(struct rd *x)
     c->line.spacing = x->line;
     TRY(positive(x, "spacing dx", c->dx));
     TRY(positive(x, "spacing dz", c->dz));
-    /* at least one particle spacing inside the walls */
-    if (lround(c->lx / c->dx) < 2)
-        return sph_fail(x->err, SPH_EINPUT,
-                        "%s:%d: spacing dx: expected at most half the box length %.9g, got "
-                        "'%.9g': the box is too small for one particle",
-                        x->r.name, x->line, (double)c->lx, c->dx);
-    if (lround(c->lz / c->dz) < 2)
-        return sph_fail(x->err, SPH_EINPUT,
-                        "%s:%d: spacing dz: expected at most half the box height %.9g, got "
-                        "'%.9g': the box is too small for one particle",
-                        x->r.name, x->line, (double)c->lz, c->dz);
+    struct case_text t;
+    const char *what = case_check_box_spacing(c, 0, &t);
+    if (what)
+        return sph_fail(x->err, SPH_EINPUT, "%s:%d: spacing dx: expected %s, got '%.9g'%s",
+                        x->r.name, x->line, what, c->dx, CASE_SPACING_TAIL);
+    what = case_check_box_spacing(c, 1, &t);
+    if (what)
+        return sph_fail(x->err, SPH_EINPUT, "%s:%d: spacing dz: expected %s, got '%.9g'%s",
+                        x->r.name, x->line, what, c->dz, CASE_SPACING_TAIL);
     return SPH_OK;
 }
 
@@ -511,9 +500,8 @@ static enum sph_status read_beach(struct rd *x)
     TRY(read_gates(x));
     TRY(rd_int(x, "add sliding wedge", &c->wedge_answer));
     if (c->wedge_answer == 1) {
-        if (c->wavemaker_answer == 1)
-            return bad_int(x, "add sliding wedge", "0: a wedge cannot be combined with a wavemaker",
-                           c->wedge_answer);
+        TRY(chk_int(x, "add sliding wedge", case_check_wedge(c->wavemaker_answer),
+                    c->wedge_answer));
         struct case_wedge *w = &c->wedge;
         c->has_wedge = 1;
         w->line = x->line;
@@ -560,105 +548,68 @@ static enum sph_status read_beach(struct rd *x)
 static enum sph_status read_options(struct rd *x)
 {
     struct sph_case *c = x->c;
+    struct case_text t;
     TRY(rd_int(x, "start option (i_restartRun)", &c->restart));
-    if (c->restart < 0 || c->restart > 3)
-        return bad_int(x, "start option (i_restartRun)",
-                       "0 (new), 1 (restart), 2 (new with checkpoints) or 3 (restart with "
-                       "checkpoints)",
-                       c->restart);
+    TRY(chk_int(x, "start option (i_restartRun)", case_check_restart(c->restart), c->restart));
     TRY(rd_int(x, "kernel (i_kernel)", &c->kernel));
     c->line.kernel = x->line;
-    if (c->kernel != 1 && c->kernel != 2 && c->kernel != 3 && c->kernel != 5)
-        warn(x, x->line, "kernel %d is not 1, 2, 3 or 5: no solver kernel matches it",
-             c->kernel);
+    warn_if(x, case_warn_kernel(c->kernel, &t));
     TRY(rd_int(x, "time stepping (i_algorithm)", &c->integrator));
     c->line.integrator = x->line;
-    if (c->integrator < 1 || c->integrator > 4)
-        warn(x, x->line, "time stepping %d is not 1-4: the legacy makefile treats it "
-                         "as Beeman",
-             c->integrator);
+    warn_if(x, case_warn_integrator(c->integrator, &t));
     if (c->integrator == 2) {
         TRY(rd_int(x, "Verlet period (ndt_VerletPerform)", &c->verlet_period));
-        if (c->verlet_period < 1)
-            return bad_int(x, "Verlet period (ndt_VerletPerform)", "a number of steps >= 1",
-                           c->verlet_period);
+        TRY(chk_int(x, "Verlet period (ndt_VerletPerform)", case_check_steps(c->verlet_period),
+                    c->verlet_period));
     }
     TRY(rd_int(x, "density filter (i_densityFilter)", &c->density_filter));
     c->line.filter = x->line;
-    if (c->density_filter < 0 || c->density_filter > 2)
-        warn(x, x->line, "density filter %d is not 0, 1 or 2: no filter will be used",
-             c->density_filter);
+    warn_if(x, case_warn_filter(c->density_filter, &t));
     if (c->density_filter > 0) {
         TRY(rd_int(x, "filter period (ndt_FilterPerform)", &c->filter_period));
-        if (c->filter_period < 1)
-            return bad_int(x, "filter period (ndt_FilterPerform)", "a number of steps >= 1",
-                           c->filter_period);
+        TRY(chk_int(x, "filter period (ndt_FilterPerform)", case_check_steps(c->filter_period),
+                    c->filter_period));
     }
     TRY(rd_int(x, "kernel correction (i_kernelcorrection)", &c->kernel_correction));
     c->line.kernel_correction = x->line;
-    if (c->kernel_correction < 0 || c->kernel_correction > 2)
-        warn(x, x->line, "kernel correction %d is not 0, 1 or 2: no solver variant "
-                         "matches it",
-             c->kernel_correction);
+    warn_if(x, case_warn_kernel_correction(c->kernel_correction, &t));
     TRY(rd_int(x, "viscosity (i_viscos)", &c->viscosity));
     c->line.viscosity = x->line;
-    if (c->viscosity < 1 || c->viscosity > 3)
-        warn(x, x->line, "viscosity %d is not 1, 2 or 3: the legacy makefile selects "
-                         "laminar + SPS",
-             c->viscosity);
+    warn_if(x, case_warn_viscosity(c->viscosity, &t));
     TRY(rd_f32(x, "viscosity value", &c->viscosity_value));
     TRY(finite(x, "viscosity value", c->viscosity_value));
     TRY(rd_int(x, "vorticity output (i_vort)", &c->vorticity));
     TRY(rd_int(x, "equation of state (i_EoS)", &c->eos));
     c->line.eos = x->line;
-    if (c->eos < 1 || c->eos > 3)
-        return bad_int(x, "equation of state (i_EoS)", "1 (Tait), 2 (ideal gas) or 3 (Morris)",
-                       c->eos);
+    TRY(chk_int(x, "equation of state (i_EoS)", case_check_eos(c->eos), c->eos));
     TRY(rd_f32(x, "maximum depth (h_SWL)", &c->h_swl));
-    TRY(finite(x, "maximum depth (h_SWL)", c->h_swl));
+    TRY(chk_real(x, "maximum depth (h_SWL)", case_check_h_swl(c->eos, c->h_swl), c->h_swl));
     if (c->eos == 1 || c->eos == 3) {
-        if (!(c->h_swl > 0))
-            return bad_real(x, "maximum depth (h_SWL)", "a depth > 0", c->h_swl);
         TRY(rd_f32(x, "speed-of-sound coefficient", &c->sound_coef));
         TRY(positive(x, "speed-of-sound coefficient", c->sound_coef));
     } else {
         TRY(rd_f32(x, "initial thermal energy (TE0)", &c->thermal_energy));
-        warn(x, x->line, "with the ideal-gas equation of state the legacy generator "
-                         "leaves B = 0, so the fluid gets infinite density (IPART holds "
-                         "Infinity and NaN); the file is written as the legacy wrote it");
+        warn_if(x, case_warn_eos(c->eos));
     }
     TRY(rd_int(x, "boundary condition (iBC)", &c->boundary));
     c->line.boundary = x->line;
-    if (c->boundary != 1 && c->boundary != 2)
-        return bad_int(x, "boundary condition (iBC)", "1 (repulsive) or 2 (dynamic)",
-                       c->boundary);
+    TRY(chk_int(x, "boundary condition (iBC)", case_check_boundary(c->boundary), c->boundary));
     if (c->boundary == 1) {
         TRY(rd_f32(x, "wall viscosity", &c->wall_viscosity));
         TRY(finite(x, "wall viscosity", c->wall_viscosity));
     } else {
         TRY(rd_int(x, "dynamic-boundary correction period (ndt_DBCPerform)", &c->dbc_period));
-        if (c->dbc_period == 0)
-            c->dbc_period = 1;
-        if (c->dbc_period < 0)
-            return bad_int(x, "dynamic-boundary correction period (ndt_DBCPerform)",
-                           "a number of steps >= 1 (1 = no correction)", c->dbc_period);
-        if (c->integrator == 2 && c->dbc_period != 1)
-            return bad_int(x, "dynamic-boundary correction period (ndt_DBCPerform)",
-                           "1: the correction does not work with the Verlet algorithm",
-                           c->dbc_period);
+        c->dbc_period = case_dbc_period(c->dbc_period);
+        TRY(chk_int(x, "dynamic-boundary correction period (ndt_DBCPerform)",
+                    case_check_dbc_period(c->integrator, c->dbc_period), c->dbc_period));
     }
     TRY(rd_int(x, "geometry", &c->geometry));
     c->line.geometry = x->line;
-    if (c->geometry < 1 || c->geometry > 3)
-        return bad_int(x, "geometry", "1 (box), 2 (beach) or 3 (external geometry file)",
-                       c->geometry);
+    TRY(chk_int(x, "geometry", case_check_geometry(c->geometry), c->geometry));
     if (c->geometry != GEOM_EXTERNAL) {
         TRY(rd_int(x, "fluid lattice", &c->lattice));
         c->line.lattice = x->line;
-        if (c->lattice != 1 && c->lattice != 2)
-            warn(x, x->line, "lattice %d is neither 1 (SC) nor 2 (BCC): the legacy "
-                             "places SC points with half the mass",
-                 c->lattice);
+        warn_if(x, case_warn_lattice(c->lattice, &t));
     }
     return SPH_OK;
 }
@@ -690,17 +641,12 @@ static enum sph_status read_times(struct rd *x)
     TRY(positive(x, "smoothing-length coefficient", c->h_coefficient));
     TRY(rd_int(x, "Riemann solver (iRiemannSolver)", &c->riemann));
     c->line.riemann = x->line;
-    if (c->riemann < 0 || c->riemann > 2)
-        return bad_int(x, "Riemann solver (iRiemannSolver)",
-                       "0 (none), 1 (conservative) or 2 (non-conservative)", c->riemann);
+    TRY(chk_int(x, "Riemann solver (iRiemannSolver)", case_check_riemann(c->viscosity, c->riemann),
+                c->riemann));
     if (c->riemann > 0) {
-        if (c->viscosity == 1)
-            return bad_int(x, "Riemann solver (iRiemannSolver)",
-                           "0: a Riemann solver cannot be combined with artificial viscosity",
-                           c->riemann);
-        if (c->density_filter > 0)
-            note(x, x->line, "a Riemann solver is used, so the density filter is "
-                             "switched off");
+        const char *n = case_note_riemann(c->riemann, c->density_filter);
+        if (n)
+            note(x, x->line, "%s", n);
         begin(x);
         TRY(ld_int(&x->r, "TVD switch (iTVD)", &c->tvd, x->err));
         TRY(ld_f32(&x->r, "slope limiter (beta_lim)", &c->beta_lim, x->err));
@@ -712,9 +658,7 @@ static enum sph_status read_times(struct rd *x)
          c->compiler);
     TRY(rd_int(x, "position precision", &c->precision));
     c->line.precision = x->line;
-    if (c->precision != 1 && c->precision != 2)
-        return bad_int(x, "position precision", "1 (single) or 2 (double)", c->precision);
-    return SPH_OK;
+    return chk_int(x, "position precision", case_check_precision(c->precision), c->precision);
 }
 
 enum sph_status case_read_legacy(const char *text, size_t len, const char *name,

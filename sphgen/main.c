@@ -1,11 +1,14 @@
-/* sphgen: reads a legacy Case file and writes the initial particles (IPART),
- * the run data (INDAT), matlabin, the feature files and sph_options.h. */
+/* sphgen: reads a legacy Case file or a YAML case file and writes the
+ * initial particles (IPART), the run data (INDAT), matlabin, the feature
+ * files and sph_options.h; or converts a case to YAML (--to-yaml). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "case_legacy.h"
 #include "case_print.h"
+#include "case_yaml.h"
 #include "fileio.h"
 #include "gen.h"
 #include "gen_output.h"
@@ -15,15 +18,20 @@ static void usage(FILE *fp)
 {
     fputs("usage: sphgen [options] [CASEFILE]\n"
           "       sphgen < CaseN.txt > CaseN.out\n"
+          "       sphgen --to-yaml CaseN.txt > CaseN.yaml\n"
           "\n"
-          "Reads a legacy SPHysics Case file (standard input when CASEFILE is absent\n"
-          "or '-') and writes IPART, INDAT, matlabin, obstacle, wavemaker, gate,\n"
+          "Reads a case: a YAML case file when CASEFILE ends in .yaml or .yml, else a\n"
+          "legacy SPHysics Case file (standard input when CASEFILE is absent or '-'),\n"
+          "and writes IPART, INDAT, matlabin, obstacle, wavemaker, gate,\n"
           "Tsunami_Landslide.txt, Floating_Bodies.txt, NORMALS.init (repulsive\n"
           "boundaries), RESTART (new run with checkpoints) and sph_options.h.\n"
           "Nothing is written unless the whole case is valid.\n"
           "\n"
           "options:\n"
-          "  -o, --output DIR  write the files into DIR (default: the current directory)\n"
+          "  -o, --output DIR  write the files into DIR (default: the current directory);\n"
+          "                    with --to-yaml: write the YAML into the file DIR\n"
+          "      --to-yaml     convert the case to a YAML case file on standard output\n"
+          "                    (or into the -o file), generate nothing\n"
           "      --dump        print the case as read, write nothing\n"
           "  -q, --quiet       print only warnings and errors\n"
           "  -h, --help        this text\n"
@@ -33,10 +41,36 @@ static void usage(FILE *fp)
           fp);
 }
 
+static int is_dir(const char *path)
+{
+    struct stat sbuf;
+    return stat(path, &sbuf) == 0 && S_ISDIR(sbuf.st_mode);
+}
+
+/* --to-yaml: the YAML to stdout, or to a file written whole or not at all */
+static enum sph_status write_yaml(const struct sph_case *c, const char *path, struct sph_err *err)
+{
+    struct strbuf sb;
+    sb_init(&sb);
+    case_write_yaml(&sb, c);
+    enum sph_status st = SPH_OK;
+    if (sb.oom)
+        st = sph_fail(err, SPH_EFAIL, "out of memory");
+    else if (path && strcmp(path, "-") && is_dir(path))
+        st = sph_fail(err, SPH_EINPUT, "%s: is a directory (with --to-yaml, -o names the YAML file)",
+                      path);
+    else if (path && strcmp(path, "-"))
+        st = sph_write_file_atomic(path, sb.data, sb.len, err);
+    else if (fwrite(sb.data, 1, sb.len, stdout) != sb.len || fflush(stdout))
+        st = sph_fail(err, SPH_EFAIL, "<stdout>: write error");
+    sb_free(&sb);
+    return st;
+}
+
 int main(int argc, char **argv)
 {
-    const char *input = NULL, *outdir = ".";
-    int dump = 0, quiet = 0;
+    const char *input = NULL, *outdir = ".", *outfile = NULL;
+    int dump = 0, quiet = 0, to_yaml = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -47,12 +81,14 @@ int main(int argc, char **argv)
             return 0;
         } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
             if (++i == argc) {
-                fprintf(stderr, "sphgen: %s needs a directory\n", a);
+                fprintf(stderr, "sphgen: %s needs a directory (with --to-yaml: a file)\n", a);
                 return 2;
             }
-            outdir = argv[i];
+            outdir = outfile = argv[i];
         } else if (!strcmp(a, "--dump")) {
             dump = 1;
+        } else if (!strcmp(a, "--to-yaml")) {
+            to_yaml = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             quiet = 1;
         } else if (a[0] == '-' && a[1] != '\0') {
@@ -64,6 +100,10 @@ int main(int argc, char **argv)
         } else {
             input = a;
         }
+    }
+    if (dump && to_yaml) {
+        fprintf(stderr, "sphgen: --dump and --to-yaml cannot be combined\n");
+        return 2;
     }
 
     struct sph_err err = {{0}};
@@ -77,8 +117,14 @@ int main(int argc, char **argv)
         return st;
     }
 
+    /* with --dump and --to-yaml the case itself goes to stdout */
+    FILE *notes = quiet ? NULL : dump || to_yaml ? stderr : stdout;
     struct sph_case c;
-    st = case_read_legacy(text, len, name, &c, quiet ? NULL : dump ? stderr : stdout, stderr, &err);
+    /* standard input stays a legacy Case file, as the legacy generator read it */
+    if (input && strcmp(input, "-") && case_is_yaml_name(input))
+        st = case_read_yaml(text, len, name, &c, notes, stderr, &err);
+    else
+        st = case_read_legacy(text, len, name, &c, notes, stderr, &err);
     free(text);
     if (st) {
         fprintf(stderr, "sphgen: %s\n", err.msg);
@@ -89,6 +135,13 @@ int main(int argc, char **argv)
         case_print(stdout, &c);
         case_free(&c);
         return 0;
+    }
+    if (to_yaml) {
+        st = write_yaml(&c, outfile, &err);
+        if (st)
+            fprintf(stderr, "sphgen: %s\n", err.msg);
+        case_free(&c);
+        return st;
     }
 
     struct gen g;
