@@ -31,4 +31,13 @@ enum sph_status sph_fail(struct sph_err *err, enum sph_status status, const char
 /* Prefixes an existing message: "prefix: old message". */
 void sph_err_prefix(struct sph_err *err, const char *fmt, ...) SPH_PRINTF(2, 3);
 
+/* Returns from the enclosing function when expr fails (readers chain many
+ * checks). */
+#define SPH_TRY(expr)                                                                             \
+    do {                                                                                          \
+        enum sph_status sph_try_ = (expr);                                                        \
+        if (sph_try_)                                                                             \
+            return sph_try_;                                                                      \
+    } while (0)
+
 #endif

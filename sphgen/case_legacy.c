@@ -95,12 +95,7 @@ static enum sph_status rd_2f64(struct rd *x, const char *f1, double *v1, const c
     return end(x);
 }
 
-#define TRY(expr)                                                                                 \
-    do {                                                                                          \
-        enum sph_status st_ = (expr);                                                             \
-        if (st_)                                                                                  \
-            return st_;                                                                           \
-    } while (0)
+#define TRY SPH_TRY
 
 /* "name:line: field: expected what, got 'value'" */
 static enum sph_status bad_int(struct rd *x, const char *field, const char *what, int v)

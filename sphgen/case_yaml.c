@@ -18,12 +18,7 @@
 #include "case_check.h"
 #include "ftn_number.h"
 
-#define TRY(expr)                                                                                 \
-    do {                                                                                          \
-        enum sph_status st_ = (expr);                                                             \
-        if (st_)                                                                                  \
-            return st_;                                                                           \
-    } while (0)
+#define TRY SPH_TRY
 
 /* ------------------------------------------------------------------ */
 /* names of the enumerated values                                      */
