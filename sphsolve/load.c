@@ -3,10 +3,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cells.h"
 #include "eos/eos.h"
 #include "fileio.h"
+#include "io_h5.h"
 #include "io_indat.h"
 #include "io_objects.h"
 #include "io_part.h"
@@ -303,22 +305,60 @@ out:
     return st;
 }
 
-static enum sph_status load_particles(struct sph_run *run, const char *name, struct sph_err *err)
+/* A restart of a run written with --output hdf5 alone: snapshot `number`
+ * of DIR/PART.h5 stands in for PART_nnnn (at the precision it was written
+ * in, so a restart of a double run continues from the exact state). */
+static enum sph_status read_h5_snapshot(struct sph_run *run, int number, char **path,
+                                        struct io_part *in, struct sph_err *err)
+{
+    free(*path);
+    *path = sph_path_join(run->dir, "PART.h5");
+    if (!*path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    struct io_h5_reader *r;
+    enum sph_status st = io_h5_open(&r, *path, err);
+    if (st)
+        return st;
+    size_t i = 0, n = io_h5_count(r);
+    while (i < n && io_h5_snapshot(r, i)->number != number)
+        i++;
+    if (i == n)
+        st = sph_fail(err, SPH_EINPUT, "%s: RESTART names PART_%04d, which is neither a file nor a "
+                      "snapshot of this file", *path, number);
+    else if (io_h5_snapshot(r, i)->n != (size_t)run->par.np)
+        st = sph_fail(err, SPH_EINPUT, "%s: snapshot_%04d has %zu particles, INDAT says %d", *path,
+                      number, io_h5_snapshot(r, i)->n, run->par.np);
+    else
+        st = io_h5_read(r, i, in, NULL, NULL, err);
+    io_h5_reader_close(r);
+    return st;
+}
+
+static enum sph_status load_particles(struct sph_run *run, const char *name, int number,
+                                      struct sph_err *err)
 {
     char *path = sph_path_join(run->dir, name), *text = NULL;
     size_t len = 0;
     if (!path)
         return sph_fail(err, SPH_EFAIL, "out of memory");
-    enum sph_status st = sph_read_file(path, &text, &len, err);
     struct io_part in = {0};
-    /* columns read as REAL(4) in the single-precision build */
-    unsigned mask = 0;
+    enum sph_status st;
+    struct stat sbuf;
+    char *h5 = number > 0 && stat(path, &sbuf) != 0 ? sph_path_join(run->dir, "PART.h5") : NULL;
+    if (h5 && stat(h5, &sbuf) == 0) {
+        st = read_h5_snapshot(run, number, &path, &in, err);
+    } else {
+        st = sph_read_file(path, &text, &len, err);
+        /* columns read as REAL(4) in the single-precision build */
+        unsigned mask = 0;
 #if SPH_SINGLE
-    mask = 0x7c | (SPH_POS_DOUBLE ? 0u : 0x3u);
+        mask = 0x7c | (SPH_POS_DOUBLE ? 0u : 0x3u);
 #endif
-    if (!st)
-        st = io_part_read(text, len, path, run->par.np, mask, &in, err);
-    free(text);
+        if (!st)
+            st = io_part_read(text, len, path, run->par.np, mask, &in, err);
+        free(text);
+    }
+    free(h5);
     if (!st)
         st = particles_alloc(&run->p, in.n, err);
     struct sph_particles *p = &run->p;
@@ -436,7 +476,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
             snprintf(partname, sizeof partname, "PART_%04d", r.ngrab);
         }
     }
-    if ((st = load_particles(run, partname, err)) || (st = load_objects(run, err)))
+    const int number = run->par.restart >= 1 ? run->ngrab : 0;
+    if ((st = load_particles(run, partname, number, err)) || (st = load_objects(run, err)))
         return st;
     return cells_init(run, err);
 }

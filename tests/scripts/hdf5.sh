@@ -17,6 +17,7 @@ mkdir "$work/run" "$work/h5only"
 (cd "$work/run" && "$sphgen" -q "$input") || die "sphgen"
 sed -i "31s/.*/$tmax/" "$work/run/INDAT"
 cp "$work"/run/* "$work/h5only/"
+mkdir "$work/gen" && cp "$work"/run/* "$work/gen/"
 "$sphsolve" -q --output legacy,hdf5 "$work/run" || die "sphsolve --output legacy,hdf5"
 "$sphsolve" -q --output hdf5 "$work/h5only" || die "sphsolve --output hdf5"
 [ -f "$work/run/PART.h5" ] && [ -f "$work/run/PART.xmf" ] || die "no PART.h5 / PART.xmf"
@@ -85,6 +86,28 @@ grep -q "NumberOfPoints=\"$np\"" "$first" || { echo "FAIL: $first: expected $np 
 if command -v xmllint > /dev/null; then
     xmllint --noout "$work/vtk/run.pvd" "$first" || { echo "FAIL: VTK files are not well-formed XML"; fail=1; }
 fi
+
+# a restart of an hdf5-only run: RESTART names a PART_nnnn that only
+# PART.h5 holds; the restart reads it there and appends the rest. It lands
+# where a restart from PART files lands: within 0.05 dx of the uninterrupted
+# run (restarts are not exact: RESTART keeps dt to 8 digits, the
+# predictor's half-step state is not kept).
+mkdir "$work/rs"
+cp "$work"/gen/* "$work/rs/"
+half=$(awk -v t="$tmax" 'BEGIN { print t / 2 }')
+sed -i "31s/.*/$half/" "$work/rs/INDAT"
+"$sphsolve" -q --output hdf5 "$work/rs" || die "sphsolve --output hdf5 to t = $half"
+sed -i -e "31s/.*/$tmax/" -e "37s/.*/           1/" "$work/rs/INDAT"
+"$sphsolve" --check -v "$work/rs" | grep -qE "i_restartRun +1 " || die "INDAT line 37 is not i_restartRun"
+"$sphsolve" -q --output hdf5 "$work/rs" 2> "$work/rs.err" ||
+    { echo "FAIL: restart of an hdf5-only run: $(cat "$work/rs.err")"; fail=1; }
+ls "$work/rs"/PART_[0-9]* > /dev/null 2>&1 && { echo "FAIL: the restart wrote PART files"; fail=1; }
+"$sphconvert" -q "$work/rs/PART.h5" "$work/rs_back" || { echo "FAIL: sphconvert of the restarted PART.h5"; fail=1; }
+[ "$(ls "$work/rs_back" | wc -l)" -eq "$nparts" ] ||
+    { echo "FAIL: restarted PART.h5: $(ls "$work/rs_back" | wc -l) snapshots, expected $nparts"; fail=1; }
+cp "$work/rs/INDAT" "$work/rs_back/" && cp "$work/run/INDAT" "$work/back/"
+"$(dirname "$sphsolve")/sphcompare" -q --max-dev 0.05 "$work/back" "$work/rs_back" ||
+    { echo "FAIL: the restarted run is more than 0.05 dx from the uninterrupted one"; fail=1; }
 
 # usage errors exit 2
 "$sphconvert" -q "$work/nothing" "$work/x.h5" 2> "$work/err"; [ $? -eq 2 ] || { echo "FAIL: missing input: exit 2 expected"; fail=1; }
