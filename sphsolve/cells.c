@@ -25,8 +25,7 @@ static int cell_of_particle(const struct sph_run *run, size_t k)
 }
 
 #if !SPH_LEGACY_EXACT
-static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last,
-                                  struct sph_err *err);
+static void sort_range(struct sph_run *run, size_t first, size_t last);
 #endif
 
 static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
@@ -43,7 +42,7 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
             return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
         c->start[k] = s;
     }
-    /* the sort's counts live as long as the grid, so sorting allocates nothing */
+    /* the sort's counts grow with the grid, so sorting allocates nothing */
     int *count = realloc(c->sort_count, (cap + 2) * sizeof *count);
     if (!count)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
@@ -146,7 +145,7 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
 #if !SPH_LEGACY_EXACT
     /* and stored in cell order once */
     if (!st)
-        st = sort_range(run, 0, (size_t)k->nbf, err);
+        sort_range(run, 0, (size_t)k->nbf);
 #endif
     c->nview = interaction_view_fields(run);
     if (!st)
@@ -188,15 +187,14 @@ static void build_kind(struct sph_cells *c, const struct sph_particles *p, int k
 
 #if !SPH_LEGACY_EXACT
 /* Reorders slots [first, last) by cell (particles outside the lists last),
- * keeping their relative order within a cell: a counting sort. */
-static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last,
-                                  struct sph_err *err)
+ * keeping their relative order within a cell: a counting sort, in buffers
+ * kept with the grid (ensure_cells, cells_init). */
+static void sort_range(struct sph_run *run, size_t first, size_t last)
 {
     struct sph_cells *c = &run->cells;
     const size_t m = last - first;
     if (m < 2)
-        return SPH_OK;
-    (void)err;
+        return;
     int *count = c->sort_count, *order = c->sort_order;
     memset(count, 0, ((size_t)c->nct + 2) * sizeof *count);
     /* key: the cell, or nct for particles outside the lists */
@@ -209,21 +207,16 @@ static enum sph_status sort_range(struct sph_run *run, size_t first, size_t last
     particles_permute(&run->p, first, last, order);
     for (size_t s = first; s < last; s++)
         c->cell_of[s] = run->p.flag[s] ? cell_of_particle(run, s) : -1;
-    return SPH_OK;
 }
 #endif
 
-enum sph_status cells_sort_fluid(struct sph_run *run, struct sph_err *err)
+void cells_sort_fluid(struct sph_run *run)
 {
 #if SPH_LEGACY_EXACT
     (void)run;
-    (void)err;
-    return SPH_OK;
 #else
-    enum sph_status st = sort_range(run, (size_t)run->par.nb, run->p.n, err);
-    if (!st)
-        build_kind(&run->cells, &run->p, KIND_FLUID, (size_t)run->par.nb, run->p.n);
-    return st;
+    sort_range(run, (size_t)run->par.nb, run->p.n);
+    build_kind(&run->cells, &run->p, KIND_FLUID, (size_t)run->par.nb, run->p.n);
 #endif
 }
 

@@ -13,7 +13,7 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err);
 /* The default build stores fluid particles sorted by cell; this restores
  * that order (call between steps, after a refresh). The legacy-exact build
  * keeps the case order and this does nothing. */
-enum sph_status cells_sort_fluid(struct sph_run *run, struct sph_err *err);
+void cells_sort_fluid(struct sph_run *run);
 void cells_free(struct sph_cells *c);
 
 /* check_limits: particles outside the container are parked at

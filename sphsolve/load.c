@@ -305,18 +305,13 @@ out:
     return st;
 }
 
-/* A restart of a run written with --output hdf5 alone: snapshot `number`
- * of DIR/PART.h5 stands in for PART_nnnn (at the precision it was written
- * in, so a restart of a double run continues from the exact state). */
-static enum sph_status read_h5_snapshot(struct sph_run *run, int number, char **path,
+/* Snapshot `number` of the HDF5 run file at h5 (path is a name for the
+ * messages), at the precision it was written in. */
+static enum sph_status read_h5_snapshot(const char *h5, const char *path, int number, int np,
                                         struct io_part *in, struct sph_err *err)
 {
-    free(*path);
-    *path = sph_path_join(run->dir, "PART.h5");
-    if (!*path)
-        return sph_fail(err, SPH_EFAIL, "out of memory");
     struct io_h5_reader *r;
-    enum sph_status st = io_h5_open(&r, *path, err);
+    enum sph_status st = io_h5_open(&r, h5, err);
     if (st)
         return st;
     size_t i = 0, n = io_h5_count(r);
@@ -324,30 +319,47 @@ static enum sph_status read_h5_snapshot(struct sph_run *run, int number, char **
         i++;
     if (i == n)
         st = sph_fail(err, SPH_EINPUT, "%s: RESTART names PART_%04d, which is neither a file nor a "
-                      "snapshot of this file", *path, number);
-    else if (io_h5_snapshot(r, i)->n != (size_t)run->par.np)
-        st = sph_fail(err, SPH_EINPUT, "%s: snapshot_%04d has %zu particles, INDAT says %d", *path,
-                      number, io_h5_snapshot(r, i)->n, run->par.np);
+                      "snapshot of this file", h5, number);
+    else if (io_h5_snapshot(r, i)->n != (size_t)np)
+        st = sph_fail(err, SPH_EINPUT, "%s: %zu particles, INDAT says %d", path,
+                      io_h5_snapshot(r, i)->n, np);
     else
         st = io_h5_read(r, i, in, NULL, NULL, err);
     io_h5_reader_close(r);
     return st;
 }
 
-static enum sph_status load_particles(struct sph_run *run, const char *name, int number,
-                                      struct sph_err *err)
+static int file_exists(const char *path)
 {
-    char *path = sph_path_join(run->dir, name), *text = NULL;
-    size_t len = 0;
-    if (!path)
+    struct stat sbuf;
+    return stat(path, &sbuf) == 0;
+}
+
+/* The particles of IPART (number < 0) or, on a restart, of PART_number; a
+ * run written with --output hdf5 alone has that snapshot only in PART.h5. */
+static enum sph_status load_particles(struct sph_run *run, int number, struct sph_err *err)
+{
+    char name[48] = "IPART";
+    if (number >= 0)
+        snprintf(name, sizeof name, "PART_%04d", number);
+    char *path = sph_path_join(run->dir, name), *h5 = sph_path_join(run->dir, "PART.h5");
+    if (!path || !h5) {
+        free(path);
+        free(h5);
         return sph_fail(err, SPH_EFAIL, "out of memory");
+    }
     struct io_part in = {0};
     enum sph_status st;
-    struct stat sbuf;
-    char *h5 = number > 0 && stat(path, &sbuf) != 0 ? sph_path_join(run->dir, "PART.h5") : NULL;
-    if (h5 && stat(h5, &sbuf) == 0) {
-        st = read_h5_snapshot(run, number, &path, &in, err);
+    if (number >= 0 && !file_exists(path) && file_exists(h5)) {
+        /* messages name the snapshot: "DIR/PART.h5:/snapshot_0003:12: rho: ..." */
+        snprintf(name, sizeof name, "PART.h5:/snapshot_%04d", number);
+        free(path);
+        path = sph_path_join(run->dir, name);
+        st = path ? read_h5_snapshot(h5, path, number, run->par.np, &in, err)
+                  : sph_fail(err, SPH_EFAIL, "out of memory");
     } else {
+        char *text = NULL;
+        size_t len = 0;
         st = sph_read_file(path, &text, &len, err);
         /* columns read as REAL(4) in the single-precision build */
         unsigned mask = 0;
@@ -450,7 +462,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     run->ddt_p = run->ddt_c = run->dt;
 
     /* restart: RESTART says where the last run stopped */
-    char partname[32] = "IPART";
+    int part = -1; /* the PART_nnnn to continue from; -1: IPART */
     if (run->par.restart >= 1) {
         path = sph_path_join(dir, "RESTART");
         if (!path)
@@ -472,12 +484,10 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         run->ddt_p = run->ddt_c = run->dt;
         if (r.itime > 0) {
             run->itime = r.itime;
-            run->ngrab = r.ngrab;
-            snprintf(partname, sizeof partname, "PART_%04d", r.ngrab);
+            run->ngrab = part = r.ngrab;
         }
     }
-    const int number = run->par.restart >= 1 ? run->ngrab : 0;
-    if ((st = load_particles(run, partname, number, err)) || (st = load_objects(run, err)))
+    if ((st = load_particles(run, part, err)) || (st = load_objects(run, err)))
         return st;
     return cells_init(run, err);
 }

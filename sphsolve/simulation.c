@@ -94,8 +94,8 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
         run->time = run->time + run->dt;
         report_step(run);
         /* keep the storage in cell order; it does not change the physics */
-        if (run->itime % 10 == 0 && (st = cells_sort_fluid(run, err)))
-            return st;
+        if (run->itime % 10 == 0)
+            cells_sort_fluid(run);
         if (run->ipoute) {
             run->ngrab++;
             if ((st = output_part(run, err)))
