@@ -35,13 +35,7 @@ end
 o = sph_opts(me, struct('Log', [], 'File', '', 'Size', [800 600], 'Visible', '', ...
                         'Title', []), varargin);
 sz = sph_check_size(o.Size, me);
-vis = o.Visible;
-if isempty(vis)
-  vis = 'on';
-  if ~isempty(o.File)
-    vis = 'off';
-  end
-end
+vis = sph_visibility(o);
 uselog = o.Log;
 vals = [d.dt1; d.dt2; d.dt_new];
 if isempty(uselog)
@@ -66,12 +60,7 @@ ylabel(ax, 'dt (s)');
 legend(ax, {'dt1 (force)', 'dt2 (Courant, viscous)', 'dt_new'}, 'location', 'eastoutside', ...
        'interpreter', 'none');
 title(ax, ttl, 'interpreter', 'none');
-if ~isempty(o.File)
-  sph_save_png(fig, o.File, sz);
-  if nargout == 0
-    close(fig);
-  end
-end
+sph_finish_figure(fig, o.File, sz, nargout > 0);
 if nargout == 0
   clear fig;   % no 'ans = ...' for a call without a semicolon
 end

@@ -37,13 +37,7 @@ end
 o = sph_opts(me, struct('Part', 'fluid', 'Relative', true, 'File', '', 'Size', [800 600], ...
                         'Visible', '', 'Title', []), varargin);
 sz = sph_check_size(o.Size, me);
-vis = o.Visible;
-if isempty(vis)
-  vis = 'on';
-  if ~isempty(o.File)
-    vis = 'off';
-  end
-end
+vis = sph_visibility(o);
 switch lower(o.Part)
   case 'fluid'
     parts = {'fluid'};
@@ -88,12 +82,7 @@ for i = 1:numel(parts)
     title(ax, ttl, 'interpreter', 'none');
   end
 end
-if ~isempty(o.File)
-  sph_save_png(fig, o.File, sz);
-  if nargout == 0
-    close(fig);
-  end
-end
+sph_finish_figure(fig, o.File, sz, nargout > 0);
 if nargout == 0
   clear fig;   % no 'ans = ...' for a call without a semicolon
 end

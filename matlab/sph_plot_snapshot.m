@@ -66,14 +66,7 @@ o = sph_opts(me, struct('Quantity', 'speed', 'File', '', 'Size', [800 600], 'CLi
                         'Equal', true, 'Visible', '', 'Figure', []), args);
 sz = sph_check_size(o.Size, me);
 [v, label, key] = sph_quantity(s, o.Quantity, me);
-vis = o.Visible;
-if isempty(vis)
-  if isempty(o.File)
-    vis = 'on';
-  else
-    vis = 'off';
-  end
-end
+vis = sph_visibility(o);
 n = numel(s.x);
 if isfield(s, 'kind') && numel(s.kind) == n
   fluid = s.kind(:) == 2;
@@ -194,12 +187,7 @@ if isempty(ttl)
 end
 title(ax, ttl, 'interpreter', 'none', 'fontsize', fs);
 hold(ax, 'off');
-if ~isempty(o.File)
-  sph_save_png(fig, o.File, sz);
-  if nargout == 0 && isempty(o.Figure)
-    close(fig);
-  end
-end
+sph_finish_figure(fig, o.File, sz, nargout > 0 || ~isempty(o.Figure));
 if nargout == 0
   clear fig;   % no 'ans = ...' for a call without a semicolon
 end

@@ -5,12 +5,7 @@ sphgen=$1 case=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-expect() { # expect RC CMD...
-    local want=$1; shift
-    "$@" > "$work/out" 2> "$work/err"
-    local rc=$?
-    [ $rc -eq $want ] || { echo "FAIL: '$*' exited $rc, want $want"; cat "$work/err"; fail=1; }
-}
+. "$(dirname "$0")/expect.sh"
 expect 0 "$sphgen" --help
 grep -q "usage: sphgen" "$work/out" || { echo "FAIL: --help prints no usage"; fail=1; }
 expect 0 "$sphgen" --version

@@ -5,12 +5,7 @@ sphsolve=$1 sphcompare=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-expect() { # expect RC CMD...
-    local want=$1; shift
-    "$@" > "$work/out" 2> "$work/err"
-    local rc=$?
-    [ $rc -eq $want ] || { echo "FAIL: '$*' exited $rc, want $want"; cat "$work/err"; fail=1; }
-}
+. "$(dirname "$0")/expect.sh"
 expect 0 "$sphsolve" --help
 grep -q "usage: sphsolve" "$work/out" || { echo "FAIL: sphsolve --help"; fail=1; }
 expect 0 "$sphsolve" --version
