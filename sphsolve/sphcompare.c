@@ -2,6 +2,7 @@
  * output by output: particle deviation (max, p99, rms, in units of dx),
  * front position, residual column height, energies and time steps.
  * Thresholds are optional; exit 1 when one is exceeded. */
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,18 +23,25 @@ struct limit {
 struct opts {
     struct limit max_dev, p99, rms, height, front, energy, dt_time, dt_new;
     double height_x; /* the column is the fluid with x below this */
-    int bits, quiet;
+    double until; /* the window: reference outputs with t <= until (default: all) */
+    int bits, quiet, parts_only;
 };
 
 static void usage(FILE *fp)
 {
     fputs("usage: sphcompare [options] REF_DIR RUN_DIR\n"
           "\n"
-          "Compares the PART_nnnn files both directories hold, and their ENERGY and DT\n"
-          "files. Per output: time, particle deviation |r_run - r_ref| / dx (max, p99,\n"
-          "rms, over all particles), front position (max x of the fluid), column height\n"
-          "(max z of the fluid with x < 0.1 m), and kinetic/potential energy of the fluid\n"
-          "relative to the reference's initial total energy E0.\n"
+          "Compares a run with a reference run, output by output: per PART_nnnn file the\n"
+          "time, particle deviation |r_run - r_ref| / dx (max, p99, rms, over all\n"
+          "particles), front position (max x of the fluid), column height (max z of the\n"
+          "fluid with x < 0.1 m); per ENERGY row the kinetic and potential energy of the\n"
+          "fluid relative to the reference's initial total energy E0; per DT row the time\n"
+          "and dt_new.\n"
+          "\n"
+          "The comparison is strict: every PART file of the reference within the window\n"
+          "(the reference's DT gives its time), and every DT and ENERGY row of the\n"
+          "reference within it, must be in the run; a missing file or row, or a time that\n"
+          "is not a finite number, fails it.\n"
           "\n"
           "thresholds (each VALUE[:T] applies to outputs with t <= T; default: all):\n"
           "  --max-dev D[:T]    max deviation <= D dx\n"
@@ -45,12 +53,20 @@ static void usage(FILE *fp)
           "  --dt-time F[:T]    DT time column within F (relative) at every row\n"
           "  --dt-new F[:T]     DT dt_new column within F (relative) at every row\n"
           "other options:\n"
+          "  --until T          the window: the reference's outputs and rows with t <= T s\n"
+          "                     (default: all of them)\n"
+          "  --parts-only       compare the PART files only (no ENERGY or DT rows; the\n"
+          "                     reference's DT still gives the times)\n"
           "  --height-x X       the column is the fluid with x < X (default 0.1 m)\n"
-          "  --bits             report the first file, line and column where the runs differ\n"
+          "  --bits             every output file of the reference (PART_nnnn, DETPART_nnnn,\n"
+          "                     DT, ENERGY, EPART, RESTART, ...) must be in the run byte for\n"
+          "                     byte; with --until, the PART files and the DT and ENERGY\n"
+          "                     lines in the window. Names the first file, line and column\n"
+          "                     where the runs differ\n"
           "  -q, --quiet        print only the verdict\n"
           "\n"
-          "exit status: 0 all thresholds hold, 1 one is exceeded (or --bits: files differ),\n"
-          "2 bad input or usage\n",
+          "exit status: 0 the runs agree, 1 a threshold is exceeded, an output is missing\n"
+          "or (--bits) files differ, 2 bad input or usage\n",
           fp);
 }
 
@@ -91,7 +107,18 @@ struct run_files {
     size_t nenergy;
 };
 
-static enum sph_status load_run(struct run_files *r, struct sph_err *err)
+/* "DIR/NAME: missing" fails the comparison: a run that lacks what the
+ * reference has cannot agree with it. */
+static int missing(const char *dir, const char *name, const char *why)
+{
+    printf("MISSING: %s/%s%s%s\n", dir, name, why ? ": " : "", why ? why : "");
+    return 1;
+}
+
+/* Reads INDAT (required, exit 2 without it), DT and ENERGY (each absent
+ * file counted in *absent and named). */
+static enum sph_status load_run(struct run_files *r, int need_energy, int *absent,
+                                struct sph_err *err)
 {
     char *text, *path;
     size_t len;
@@ -108,16 +135,64 @@ static enum sph_status load_run(struct run_files *r, struct sph_err *err)
     if (!read_text(r->dir, "DT", &text, &len, &path)) {
         st = io_dt_read(text, len, path, &r->dt, &r->ndt, err);
         free(text);
+    } else {
+        *absent += missing(r->dir, "DT", "the output times");
     }
     free(path);
-    if (st)
+    if (st || !need_energy)
         return st;
     if (!read_text(r->dir, "ENERGY", &text, &len, &path)) {
         st = io_energy_read(text, len, path, &r->energy, &r->nenergy, err);
         free(text);
+    } else {
+        *absent += missing(r->dir, "ENERGY", NULL);
     }
     free(path);
     return st;
+}
+
+/* The numbers n of the files PREFIX_n in dir (4 or more digits), sorted. */
+static int cmp_int(const void *a, const void *b)
+{
+    int x = *(const int *)a, y = *(const int *)b;
+    return (x > y) - (x < y);
+}
+
+static int *list_numbered(const char *dir, const char *prefix, size_t *n)
+{
+    *n = 0;
+    DIR *d = opendir(dir);
+    if (!d)
+        return NULL;
+    size_t cap = 0, plen = strlen(prefix);
+    int *v = NULL;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *s = e->d_name;
+        if (strncmp(s, prefix, plen) || s[plen] != '_')
+            continue;
+        s += plen + 1;
+        size_t k = strspn(s, "0123456789");
+        if (k < 4 || k > 9 || s[k])
+            continue;
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 256;
+            int *w = realloc(v, cap * sizeof *w);
+            if (!w)
+                break;
+            v = w;
+        }
+        v[(*n)++] = atoi(s);
+    }
+    closedir(d);
+    if (*n)
+        qsort(v, *n, sizeof *v, cmp_int);
+    return v;
+}
+
+static void part_name(char *buf, size_t cap, const char *prefix, int k)
+{
+    snprintf(buf, cap, "%s_%04d", prefix, k);
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -152,17 +227,48 @@ static int violates(const struct limit *l, double t, double v)
     return l->on && t <= l->until && !(v <= l->value);
 }
 
-static int report(const struct opts *o, const char *what, const struct limit *l, double t,
-                  const char *where, double v)
+static int report(const char *what, const struct limit *l, double t, const char *where, double v)
 {
     if (!violates(l, t, v))
         return 0;
     printf("EXCEEDED: %s at %s (t = %.6g s): %.4g > %.4g\n", what, where, t, v, l->value);
-    (void)o;
     return 1;
 }
 
-/* --bits: the first byte where two files differ, as line and column */
+/* The leading rows whose time lies in the window (times increase); a row
+ * without a finite time ends the count and fails. */
+static size_t rows_in_window(const char *dir, const char *file, const float *t0, const double *d0,
+                             size_t n, size_t stride, double until, int *fails)
+{
+    for (size_t r = 0; r < n; r++) {
+        double t = t0 ? (double)*(const float *)((const char *)t0 + r * stride)
+                      : *(const double *)((const char *)d0 + r * stride);
+        if (!isfinite(t)) {
+            printf("FAIL: %s/%s row %zu: the time is not a finite number\n", dir, file, r + 1);
+            (*fails)++;
+            return r;
+        }
+        if (t > until)
+            return r;
+    }
+    return n;
+}
+
+static size_t dt_rows_in_window(const struct run_files *r, double until, int *fails)
+{
+    return r->ndt ? rows_in_window(r->dir, "DT", &r->dt[0].time, NULL, r->ndt, sizeof *r->dt,
+                                   until, fails)
+                  : 0;
+}
+
+static size_t energy_rows_in_window(const struct run_files *r, double until, int *fails)
+{
+    return r->nenergy ? rows_in_window(r->dir, "ENERGY", NULL, &r->energy[0].time, r->nenergy,
+                                       sizeof *r->energy, until, fails)
+                      : 0;
+}
+
+/* --bits: the first byte where two texts differ, as line and column */
 static int first_difference(const char *a, size_t na, const char *b, size_t nb, int *line,
                             int *col)
 {
@@ -182,52 +288,121 @@ static int first_difference(const char *a, size_t na, const char *b, size_t nb, 
     return na != nb;
 }
 
-static int compare_bits(const char *refdir, const char *rundir)
+/* The length of the first `lines` lines of text, or (size_t)-1 when it
+ * has fewer. */
+static size_t prefix_lines(const char *text, size_t len, size_t lines)
 {
-    static const char *const fixed[] = {"DT", "ENERGY", "EPART", "RESTART"};
-    int differ = 0, compared = 0;
-    char name[32];
-    for (int k = 0; k < 10000 + 4; k++) {
-        const char *nm;
-        if (k < 10000) {
-            snprintf(name, sizeof name, "PART_%04d", k);
-            nm = name;
-        } else {
-            nm = fixed[k - 10000];
+    size_t off = 0;
+    for (size_t k = 0; k < lines; k++) {
+        const char *nl = memchr(text + off, '\n', len - off);
+        if (!nl)
+            return (size_t)-1;
+        off = (size_t)(nl - text) + 1;
+    }
+    return off;
+}
+
+/* Compares file `name` of both runs; lines > 0 compares only the first
+ * `lines` lines (a window). Returns 0 same, 1 different or missing. */
+static int bits_file(const char *refdir, const char *rundir, const char *name, size_t lines,
+                     int *compared)
+{
+    char *a, *b, *pa, *pb;
+    size_t na, nb;
+    if (read_text(refdir, name, &a, &na, &pa)) {
+        free(pa);
+        return 0; /* the reference has no such file */
+    }
+    int differ = 0;
+    if (read_text(rundir, name, &b, &nb, &pb)) {
+        differ = missing(rundir, name, "the reference has it");
+        b = NULL;
+    } else {
+        if (lines > 0) {
+            na = prefix_lines(a, na, lines);
+            size_t kb = prefix_lines(b, nb, lines);
+            if (kb == (size_t)-1) {
+                printf("MISSING: %s: fewer than the reference's %zu lines in the window\n", pb,
+                       lines);
+                differ = 1;
+            }
+            nb = kb;
         }
-        char *a, *b, *pa, *pb;
-        size_t na, nb;
-        if (read_text(refdir, nm, &a, &na, &pa)) {
-            free(pa);
-            continue;
-        }
-        if (read_text(rundir, nm, &b, &nb, &pb)) {
-            free(pa);
-            free(pb);
-            free(a);
-            continue;
-        }
-        compared++;
         int line, col;
-        if (first_difference(a, na, b, nb, &line, &col)) {
-            printf("%s: first difference at line %d, column %d\n", nm, line, col);
+        if (!differ && first_difference(a, na, b, nb, &line, &col)) {
+            printf("%s: first difference at line %d, column %d\n", name, line, col);
             differ = 1;
         }
-        free(a);
-        free(b);
-        free(pa);
-        free(pb);
-        if (differ)
-            break;
+        (*compared)++;
     }
-    if (!differ)
-        printf("%d files byte-identical\n", compared);
+    free(a);
+    free(b);
+    free(pa);
+    free(pb);
     return differ;
+}
+
+/* --bits: every output file of the reference (within the window, if one
+ * is given) must be in the run, byte for byte. */
+static int compare_bits(const struct opts *o, const char *refdir, const char *rundir)
+{
+    static const char *const whole[] = {"DT", "ENERGY", "EPART", "RESTART",
+                                        "Floating_Bodies.RESTART", "MovingBodyHistory.out"};
+    const int window = isfinite(o->until);
+    struct run_files ref = {.dir = refdir};
+    int fails = 0, compared = 0;
+    size_t ndt = 0, nen = 0;
+    if (window) {
+        struct sph_err err;
+        int absent = 0;
+        if (load_run(&ref, 1, &absent, &err)) {
+            fprintf(stderr, "sphcompare: %s\n", err.msg);
+            return 2;
+        }
+        if (absent) {
+            free(ref.dt);
+            free(ref.energy);
+            return 1;
+        }
+        ndt = dt_rows_in_window(&ref, o->until, &fails);
+        nen = energy_rows_in_window(&ref, o->until, &fails);
+    }
+    static const char *const numbered[] = {"PART", "DETPART"};
+    for (int f = 0; f < (window ? 1 : 2) && !fails; f++) {
+        size_t n;
+        int *nums = list_numbered(refdir, numbered[f], &n);
+        for (size_t i = 0; i < n && !fails; i++) {
+            /* in a window, the k-th DT row is PART_k's time */
+            if (window && ((size_t)nums[i] > ref.ndt || ref.dt[nums[i] - 1].time > o->until))
+                continue;
+            char name[32];
+            part_name(name, sizeof name, numbered[f], nums[i]);
+            fails += bits_file(refdir, rundir, name, 0, &compared);
+        }
+        free(nums);
+    }
+    for (size_t f = 0; f < sizeof whole / sizeof whole[0] && !fails; f++) {
+        if (!window)
+            fails += bits_file(refdir, rundir, whole[f], 0, &compared);
+        else if (!strcmp(whole[f], "DT"))
+            fails += bits_file(refdir, rundir, "DT", ndt + 1, &compared);
+        else if (!strcmp(whole[f], "ENERGY") && nen > 0)
+            fails += bits_file(refdir, rundir, "ENERGY", nen, &compared);
+    }
+    free(ref.dt);
+    free(ref.energy);
+    if (!fails && compared == 0) {
+        printf("FAIL: %s holds no output file to compare\n", refdir);
+        return 1;
+    }
+    if (!fails)
+        printf("%d files byte-identical%s\n", compared, window ? " in the window" : "");
+    return fails ? 1 : 0;
 }
 
 int main(int argc, char **argv)
 {
-    struct opts o = {.height_x = 0.1};
+    struct opts o = {.height_x = 0.1, .until = INFINITY};
     const char *dirs[2] = {NULL, NULL};
     int ndir = 0;
     for (int i = 1; i < argc; i++) {
@@ -261,6 +436,19 @@ int main(int argc, char **argv)
                 return 2;
             }
             continue;
+        } else if (!strcmp(a, "--until")) {
+            char *end = NULL;
+            o.until = i + 1 < argc ? strtod(argv[i + 1], &end) : NAN;
+            if (i + 1 == argc || end == argv[i + 1] || *end || isnan(o.until)) {
+                fprintf(stderr, "sphcompare: --until: expected a time in s, got '%s'\n",
+                        i + 1 < argc ? argv[i + 1] : "nothing");
+                return 2;
+            }
+            i++;
+            continue;
+        } else if (!strcmp(a, "--parts-only")) {
+            o.parts_only = 1;
+            continue;
         } else if (!strcmp(a, "--bits")) {
             o.bits = 1;
             continue;
@@ -289,11 +477,12 @@ int main(int argc, char **argv)
         return 2;
     }
     if (o.bits)
-        return compare_bits(dirs[0], dirs[1]);
+        return compare_bits(&o, dirs[0], dirs[1]);
 
     struct sph_err err;
     struct run_files ref = {.dir = dirs[0]}, run = {.dir = dirs[1]};
-    if (load_run(&ref, &err) || load_run(&run, &err)) {
+    int fails = 0;
+    if (load_run(&ref, !o.parts_only, &fails, &err) || load_run(&run, !o.parts_only, &fails, &err)) {
         fprintf(stderr, "sphcompare: %s\n", err.msg);
         return 2;
     }
@@ -304,27 +493,41 @@ int main(int argc, char **argv)
     }
     const double dx = ref.indat.dx > 0 ? ref.indat.dx : 1;
     const int nb = ref.indat.nb;
-    double *dev = malloc((size_t)ref.indat.np * sizeof *dev);
+    double *dev = malloc(((size_t)ref.indat.np + 1) * sizeof *dev);
     if (!dev)
         return 1;
-    int fails = 0, outputs = 0;
+    int outputs = 0;
     double worst_max = 0, worst_p99 = 0;
     if (!o.quiet)
         printf("%-9s %10s %9s %9s %9s %10s %10s %10s %10s\n", "output", "t", "max/dx", "p99/dx",
                "rms/dx", "front_ref", "front_run", "height_ref", "height_run");
-    for (int k = 1; k <= 9999; k++) {
+    /* every PART file of the reference in the window must be in the run */
+    size_t nref;
+    int *nums = list_numbered(ref.dir, "PART", &nref);
+    for (size_t j = 0; j < nref; j++) {
+        const int k = nums[j];
         char name[32], *ta, *tb, *pa, *pb;
         size_t na, nbytes;
-        snprintf(name, sizeof name, "PART_%04d", k);
-        if (read_text(ref.dir, name, &ta, &na, &pa)) {
-            free(pa);
+        part_name(name, sizeof name, "PART", k);
+        double t = (size_t)k <= ref.ndt ? ref.dt[k - 1].time : NAN;
+        if (!isfinite(t)) {
+            printf("FAIL: %s/%s: its time is unknown (the reference's DT has %s row %d)\n",
+                   ref.dir, name, (size_t)k <= ref.ndt ? "no finite time in" : "no", k);
+            fails++;
             continue;
         }
+        if (t > o.until)
+            continue;
         if (read_text(run.dir, name, &tb, &nbytes, &pb)) {
-            free(ta);
-            free(pa);
+            char why[96];
+            snprintf(why, sizeof why, "the reference has it (t = %.6g s)", t);
+            fails += missing(run.dir, name, why);
             free(pb);
             continue;
+        }
+        if (read_text(ref.dir, name, &ta, &na, &pa)) {
+            fprintf(stderr, "sphcompare: %s: cannot read\n", pa ? pa : name);
+            return 2;
         }
         struct io_part a, b;
         if (io_part_read(ta, na, pa, ref.indat.np, 0, &a, &err) ||
@@ -336,7 +539,6 @@ int main(int argc, char **argv)
         free(tb);
         free(pa);
         free(pb);
-        double t = (size_t)k <= ref.ndt ? ref.dt[k - 1].time : NAN;
         double sum2 = 0;
         for (size_t i = 0; i < a.n; i++) {
             double ddx = a.col[PART_X][i] - b.col[PART_X][i];
@@ -364,60 +566,84 @@ int main(int argc, char **argv)
         if (!o.quiet)
             printf("%-9s %10.6f %9.3g %9.3g %9.3g %10.5f %10.5f %10.5f %10.5f\n", name, t, s.max,
                    s.p99, s.rms, s.front[0], s.front[1], s.height[0], s.height[1]);
-        fails += report(&o, "max deviation / dx", &o.max_dev, t, name, s.max);
-        fails += report(&o, "p99 deviation / dx", &o.p99, t, name, s.p99);
-        fails += report(&o, "rms deviation / dx", &o.rms, t, name, s.rms);
+        fails += report("max deviation / dx", &o.max_dev, t, name, s.max);
+        fails += report("p99 deviation / dx", &o.p99, t, name, s.p99);
+        fails += report("rms deviation / dx", &o.rms, t, name, s.rms);
         if (isfinite(s.height[0]))
-            fails += report(&o, "column height (relative)", &o.height, t, name,
+            fails += report("column height (relative)", &o.height, t, name,
                             fabs(s.height[1] - s.height[0]) / fabs(s.height[0]));
         if (isfinite(s.front[0]))
-            fails += report(&o, "front position (relative)", &o.front, t, name,
+            fails += report("front position (relative)", &o.front, t, name,
                             fabs(s.front[1] - s.front[0]) / fabs(s.front[0]));
     }
+    free(nums);
     free(dev);
-    /* energies, row by row; E0 is the reference's initial fluid energy */
-    size_t ne = ref.nenergy < run.nenergy ? ref.nenergy : run.nenergy;
-    double worst_e = 0;
-    if (ref.nenergy > 0) {
-        const double e0 = ref.energy[0].ek_fluid + ref.energy[0].ep_fluid;
-        for (size_t r = 0; r < ne; r++) {
-            const struct sph_energy_row *a = &ref.energy[r], *b = &run.energy[r];
-            double dk = fabs(b->ek_fluid - a->ek_fluid) / fabs(e0);
-            double dp = fabs(b->ep_fluid - a->ep_fluid) / fabs(e0);
-            double d = dk > dp ? dk : dp;
-            if (d > worst_e)
-                worst_e = d;
-            char where[48];
-            snprintf(where, sizeof where, "ENERGY row %zu", r + 1);
-            fails += report(&o, "energy difference / E0", &o.energy, a->time, where, d);
-        }
-        if (ref.nenergy != run.nenergy && !o.quiet)
-            printf("note: ENERGY has %zu rows in the reference, %zu in the run\n", ref.nenergy,
-                   run.nenergy);
+    if (outputs == 0 && !fails) {
+        printf("FAIL: no PART file of %s lies in the window\n", ref.dir);
+        fails++;
     }
-    size_t nd = ref.ndt < run.ndt ? ref.ndt : run.ndt;
+    /* energies, row by row over the reference's rows in the window; E0 is
+     * the reference's initial fluid energy */
+    size_t ne = o.parts_only ? 0 : energy_rows_in_window(&ref, o.until, &fails);
+    if (ne > run.nenergy) {
+        if (run.energy) /* (an absent file is named already) */
+            fails += printf("MISSING: %s/ENERGY rows %zu to %zu (the reference has %zu rows to "
+                            "t = %.6g s)\n",
+                            run.dir, run.nenergy + 1, ne, ne, ref.energy[ne - 1].time) > 0;
+        ne = run.nenergy;
+    }
+    double worst_e = 0;
+    for (size_t r = 0; r < ne; r++) {
+        const double e0 = ref.energy[0].ek_fluid + ref.energy[0].ep_fluid;
+        const struct sph_energy_row *a = &ref.energy[r], *b = &run.energy[r];
+        double dk = fabs(b->ek_fluid - a->ek_fluid) / fabs(e0);
+        double dp = fabs(b->ep_fluid - a->ep_fluid) / fabs(e0);
+        double d = dk > dp || isnan(dk) ? dk : dp;
+        if (d > worst_e || isnan(d))
+            worst_e = d;
+        char where[48];
+        snprintf(where, sizeof where, "ENERGY row %zu", r + 1);
+        if (!isfinite(b->time)) {
+            printf("FAIL: %s/%s: the time is not a finite number\n", run.dir, where);
+            fails++;
+        }
+        fails += report("energy difference / E0", &o.energy, a->time, where, d);
+    }
+    /* time steps over the reference's DT rows in the window */
+    size_t nd = o.parts_only ? 0 : dt_rows_in_window(&ref, o.until, &fails);
+    if (nd > run.ndt) {
+        if (run.dt)
+            fails += printf("MISSING: %s/DT rows %zu to %zu (the reference has %zu rows to "
+                            "t = %.6g s)\n",
+                            run.dir, run.ndt + 1, nd, nd, (double)ref.dt[nd - 1].time) > 0;
+        nd = run.ndt;
+    }
     double worst_t = 0, worst_dt = 0;
     for (size_t r = 0; r < nd; r++) {
         const struct sph_dt_row *a = &ref.dt[r], *b = &run.dt[r];
         double dt_ = a->time != 0 ? fabs((double)b->time - a->time) / fabs((double)a->time) : 0;
         double dn = a->dt_new != 0 ? fabs((double)b->dt_new - a->dt_new) / fabs((double)a->dt_new)
                                    : 0;
-        if (dt_ > worst_t)
+        if (dt_ > worst_t || isnan(dt_))
             worst_t = dt_;
-        if (dn > worst_dt)
+        if (dn > worst_dt || isnan(dn))
             worst_dt = dn;
         char where[48];
         snprintf(where, sizeof where, "DT row %zu", r + 1);
-        fails += report(&o, "DT time (relative)", &o.dt_time, a->time, where, dt_);
-        fails += report(&o, "DT dt_new (relative)", &o.dt_new, a->time, where, dn);
+        if (!isfinite(b->time)) {
+            printf("FAIL: %s/%s: the time is not a finite number\n", run.dir, where);
+            fails++;
+        }
+        fails += report("DT time (relative)", &o.dt_time, a->time, where, dt_);
+        fails += report("DT dt_new (relative)", &o.dt_new, a->time, where, dn);
     }
     printf("%d outputs compared: worst max %.3g dx, worst p99 %.3g dx; %zu ENERGY rows, worst "
            "%.3g E0; %zu DT rows, worst time %.3g, worst dt_new %.3g (relative)\n",
            outputs, worst_max, worst_p99, ne, worst_e, nd, worst_t, worst_dt);
-    printf("%s\n", fails ? "FAIL: thresholds exceeded" : "ok");
+    printf("%s\n", fails ? "FAIL: the runs do not agree (see above)" : "ok");
     free(ref.dt);
     free(run.dt);
     free(ref.energy);
     free(run.energy);
-    return fails ? 1 : outputs == 0 ? 2 : 0;
+    return fails ? 1 : 0;
 }

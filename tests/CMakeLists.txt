@@ -1,4 +1,5 @@
-# Test suite. Labels: unit, format, gen, errors, agreement.
+# Test suite. Labels: unit, format, gen, errors, agreement, octave, long (whole
+# runs, minutes each).
 # Tests that need the legacy reference (../shared/legacy, or $SPH_LEGACY_DIR)
 # report themselves skipped, with the reason, when it is absent.
 
@@ -202,16 +203,27 @@ sph_test(sphrun LABEL agreement
 # legacy-exact mode: the Fortran's files byte for byte
 sph_test(legacy_exact_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
-                 ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 window 0.305 15)
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 window 0.305)
 sph_test(legacy_exact_Case2 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
-                 ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 window 0.105 10)
+                 ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 window 0.105)
 sph_test(legacy_exact_trace LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1-trace trace)
 sph_test(legacy_exact_trace_option LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1-trace traceopt)
+# label long: whole runs, byte for byte (Case1 to 3 s, Case2 to 1.2 s); every
+# legacy-exact case joins here as it lands
+foreach(c 1 2)
+  sph_test(legacy_exact_whole_Case${c} LABEL long
+           COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                   ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/Case${c} whole)
+  set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
+endforeach()
+# sphcompare cannot be fooled by missing outputs; its thresholds fail
+sph_test(compare_strict LABEL errors
+         COMMAND bash ${SCRIPTS}/compare_strict.sh $<TARGET_FILE:sphcompare> ${SPH_LEGACY_DIR}/runs/Case1)
 foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
           bc_repulsive symplectic kernel4 zero_density blowup)
   sph_test(solve_error_${e} LABEL errors

@@ -12,4 +12,4 @@ trap 'rm -rf "$work"' EXIT
 (cd "$work" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
 sed -i "31s/.*/$tmax/" "$work/INDAT"
 "$sphsolve" -q "$work" || { echo "FAIL: sphsolve exited with $?"; exit 1; }
-"$sphcompare" "$ref" "$work" "$@"
+"$sphcompare" --until "$tmax" "$ref" "$work" "$@"

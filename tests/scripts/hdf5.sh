@@ -105,8 +105,8 @@ ls "$work/rs"/PART_[0-9]* > /dev/null 2>&1 && { echo "FAIL: the restart wrote PA
 "$sphconvert" -q "$work/rs/PART.h5" "$work/rs_back" || { echo "FAIL: sphconvert of the restarted PART.h5"; fail=1; }
 [ "$(ls "$work/rs_back" | wc -l)" -eq "$nparts" ] ||
     { echo "FAIL: restarted PART.h5: $(ls "$work/rs_back" | wc -l) snapshots, expected $nparts"; fail=1; }
-cp "$work/rs/INDAT" "$work/rs_back/" && cp "$work/run/INDAT" "$work/back/"
-"$(dirname "$sphsolve")/sphcompare" -q --max-dev 0.05 "$work/back" "$work/rs_back" ||
+cp "$work/rs/INDAT" "$work/rs/DT" "$work/rs_back/" && cp "$work/run/INDAT" "$work/run/DT" "$work/back/"
+"$(dirname "$sphsolve")/sphcompare" -q --parts-only --max-dev 0.05 "$work/back" "$work/rs_back" ||
     { echo "FAIL: the restarted run is more than 0.05 dx from the uninterrupted one"; fail=1; }
 
 # usage errors exit 2

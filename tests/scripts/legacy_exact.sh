@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # legacy_exact.sh SPHGEN SPHSOLVE_LEGACY CASEFILE REF_DIR MODE
 # The legacy-exact solver reproduces the Fortran's files byte for byte.
-#   window T N   run to t = T; PART files to N, DT rows to N and the ENERGY rows
-#                of the run must be identical to REF_DIR's
+#   window T     run to t = T; the PART files, DT rows and ENERGY rows that
+#                REF_DIR has up to t = T must be in the run, identical (the
+#                counts come from the reference)
+#   whole        the whole run (INDAT as generated): every output file REF_DIR
+#                has (PART_nnnn, DT, ENERGY, EPART, RESTART) identical
 #   trace        the per-step trace (INDAT tmax 0.0204, out 1e-5, trec_ini -1e-5):
 #                every PART file REF_DIR keeps, and the whole DT and ENERGY
 #   traceopt     the same states through --trace, with the INDAT unchanged
@@ -29,17 +32,33 @@ same_file() { # same_file NAME [LINES]: the whole file, or its first LINES lines
         same=$((same + 1))
     fi
 }
+# rows_upto FILE T HEADER: the leading rows of FILE (after HEADER lines) whose
+# time (first field) is <= T
+rows_upto() { awk -v t="$2" -v h="$3" 'NR > h { if ($1 + 0 > t + 0) exit; n++ } END { print n + 0 }' "$1"; }
 case $mode in
 window)
-    tmax=$1 n=$2
+    tmax=$1
     set_line 31 "$tmax"
     "$solve" -q "$work" || { echo "FAIL: sphsolve exited with $?"; exit 1; }
-    for ((k = 1; k <= n; k++)); do
+    ndt=$(rows_upto "$ref/DT" "$tmax" 1) nen=$(rows_upto "$ref/ENERGY" "$tmax" 0)
+    [ "$ndt" -gt 0 ] && [ "$nen" -gt 0 ] || { echo "FAIL: $ref has no DT or ENERGY rows to t = $tmax"; exit 1; }
+    # the k-th DT row is PART_k's
+    for ((k = 1; k <= ndt; k++)); do
         f=$(printf 'PART_%04d' $k)
         [ -f "$ref/$f" ] && same_file "$f"
     done
-    same_file DT $((n + 1))
-    same_file ENERGY "$(wc -l < "$work/ENERGY")"
+    same_file DT $((ndt + 1))
+    same_file ENERGY "$nen"
+    ;;
+whole)
+    "$solve" -q "$work" || { echo "FAIL: sphsolve exited with $?"; exit 1; }
+    n=0
+    for f in "$ref"/PART_* "$ref"/DETPART_* "$ref"/DT "$ref"/ENERGY "$ref"/EPART "$ref"/RESTART; do
+        [ -f "$f" ] || continue
+        same_file "$(basename "$f")"
+        n=$((n + 1))
+    done
+    [ $n -ge 4 ] || { echo "FAIL: $ref holds only $n output files"; exit 1; }
     ;;
 trace | traceopt)
     set_line 31 "0.0204"
