@@ -17,6 +17,35 @@ else()
   message(STATUS "Legacy reference data not found at ${SPH_LEGACY_DIR}: those tests will skip")
 endif()
 
+# CI sets SPH_REQUIRE_ALL_TESTS: then nothing a test needs may be missing, so
+# no test can skip; the configure stops instead, naming what is missing.
+option(SPH_REQUIRE_ALL_TESTS
+       "Fail the configure unless every test can run (legacy references, Octave, ParaView, ...)" OFF)
+if(SPH_REQUIRE_ALL_TESTS)
+  set(missing "")
+  if(NOT SPH_HAVE_LEGACY)
+    list(APPEND missing "the legacy reference data (${SPH_LEGACY_DIR}/README.md; put ../shared/legacy beside the checkout or set SPH_LEGACY_DIR)")
+  endif()
+  # tool: what provides it (Debian package)
+  foreach(t "octave|octave" "gnuplot|gnuplot-nox" "pvpython|paraview python3-paraview"
+            "xmllint|libxml2-utils" "h5dump|hdf5-tools" "h5diff|hdf5-tools")
+    string(REPLACE "|" ";" t "${t}")
+    list(GET t 0 tool)
+    list(GET t 1 pkg)
+    find_program(SPH_TOOL_${tool} ${tool})
+    if(NOT SPH_TOOL_${tool})
+      list(APPEND missing "${tool} (Debian: ${pkg})")
+    endif()
+  endforeach()
+  if(NOT EXISTS /usr/share/fonts/opentype/freefont/FreeSans.otf)
+    list(APPEND missing "the FreeFont fonts for headless Octave (Debian: fonts-freefont-otf)")
+  endif()
+  if(missing)
+    list(JOIN missing "\n  " missing)
+    message(FATAL_ERROR "SPH_REQUIRE_ALL_TESTS is on, but tests would skip without:\n  ${missing}")
+  endif()
+endif()
+
 set(SPH_CASES "${PROJECT_SOURCE_DIR}/cases")
 set(SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 
@@ -221,6 +250,10 @@ foreach(c 1 2)
                    ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/Case${c} whole)
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
+# CI cannot pass with a skipped test: the log check, and the strict configure
+sph_test(ci_no_skips LABEL errors
+         COMMAND bash ${SCRIPTS}/ci_no_skips_test.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}
+                 ${SCRIPTS}/ctest_all_ran.sh ${PROJECT_SOURCE_DIR})
 # sphcompare cannot be fooled by missing outputs; its thresholds fail
 sph_test(compare_strict LABEL errors
          COMMAND bash ${SCRIPTS}/compare_strict.sh $<TARGET_FILE:sphcompare> ${SPH_LEGACY_DIR}/runs/Case1)

@@ -1,25 +1,72 @@
 /* check_hydrostatic DIR H: still water in a box with dynamic boundaries,
  * after the run: the fluid has stayed at rest (speeds and displacements
  * small against sqrt(g H) and dx) and the pressure near the bottom is
- * rho0 g (H - z) within 5 % (validation/README.md, hydrostatic tank). */
+ * rho0 g (H - z) within 5 % (validation/README.md, hydrostatic tank).
+ * IPART already holds that pressure, so the run must also be seen to have
+ * advanced: steps in RESTART, DT reaching tmax, particles that moved. */
 #include "check.h"
 #include "fileio.h"
+#include "io_dt.h"
 #include "io_indat.h"
 #include "io_part.h"
+#include "io_restart.h"
+
+static char *read_text(const char *dir, const char *name, size_t *len, char **path)
+{
+    char *text;
+    struct sph_err err;
+    *path = sph_path_join(dir, name);
+    if (sph_read_file(*path, &text, len, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        exit(1);
+    }
+    return text;
+}
 
 static struct io_part read_part(const char *dir, const char *name, long np)
 {
     struct io_part p = {0};
-    char *path = sph_path_join(dir, name), *text;
     size_t len;
+    char *path, *text = read_text(dir, name, &len, &path);
     struct sph_err err;
-    if (sph_read_file(path, &text, &len, &err) || io_part_read(text, len, path, np, 0, &p, &err)) {
+    if (io_part_read(text, len, path, np, 0, &p, &err)) {
         fprintf(stderr, "%s\n", err.msg);
         exit(1);
     }
     free(text);
     free(path);
     return p;
+}
+
+/* The run went to tmax: steps were taken, the last DT row (EPART's) is at
+ * t >= tmax. */
+static void check_advanced(const char *dir, const struct sph_indat *d)
+{
+    size_t len, n = 0;
+    char *path, *text = read_text(dir, "RESTART", &len, &path);
+    struct sph_restart r;
+    struct sph_dt_row *rows = NULL;
+    struct sph_err err;
+    if (io_restart_read(text, len, path, &r, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        exit(1);
+    }
+    free(text);
+    free(path);
+    text = read_text(dir, "DT", &len, &path);
+    if (io_dt_read(text, len, path, &rows, &n, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        exit(1);
+    }
+    printf("advanced: %d steps to the last PART (t = %.4g s), %zu DT rows, the last at t = "
+           "%.4g s\n",
+           r.itime, r.time, n, n ? rows[n - 1].time : 0.0);
+    CHECK(r.itime >= 1000);
+    CHECK(n >= 2);
+    CHECK(n >= 1 && rows[n - 1].time >= d->tmax);
+    free(rows);
+    free(text);
+    free(path);
 }
 
 int main(int argc, char **argv)
@@ -74,6 +121,9 @@ int main(int argc, char **argv)
     CHECK(vmax < 0.05 * c);
     CHECK(vrms < 0.01 * c);
     CHECK(drms < 0.5);
+    /* ... but not frozen: a solver that never moves a particle fails here */
+    CHECK(dmax > 1e-3);
+    check_advanced(dir, &d);
     CHECK_NEAR(pb / pwant, 1.0, 0.05);
     io_part_free(&a);
     io_part_free(&b);

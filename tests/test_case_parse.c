@@ -144,7 +144,12 @@ int main(int argc, char **argv)
         }
         case_free(&mine);
     }
-    if (!legacy)
-        printf("note: SPH_LEGACY_DIR not set; only our own cases/ were checked\n");
-    return check_summary("test_case_parse");
+    int failures = check_summary("test_case_parse");
+    if (!failures && !legacy) {
+        /* half the test did not run: say so as a skip, not a pass */
+        printf("SKIP: SPH_LEGACY_DIR is not set and ../shared/legacy was not found: only our "
+               "own cases/ were checked (they pass)\n");
+        return SKIP_CODE;
+    }
+    return failures;
 }
