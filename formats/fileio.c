@@ -109,7 +109,8 @@ static enum sph_status write_temp(const char *path, const char *data, size_t len
         }
         off += (size_t)w;
     }
-    if (close(fd) != 0) {
+    int bad = fsync(fd) != 0 && errno != EINVAL && errno != EROFS;
+    if (close(fd) != 0 || bad) {
         enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
         unlink(t);
         free(t);
@@ -165,20 +166,81 @@ enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct s
     return SPH_OK;
 }
 
+/* Test hook: with SPH_TEST_PAUSE_WRITE=NAME, a stream write to a file named
+ * NAME stops once half-way (after its first piece), leaves the file
+ * NAME.paused beside it and sleeps, so that a test can kill the process
+ * inside an output write (tests/scripts/resume_kill.sh). */
+static void test_pause(struct sph_stream *s)
+{
+    const char *want = getenv("SPH_TEST_PAUSE_WRITE");
+    if (!want || !*want || s->paused)
+        return;
+    const char *slash = strrchr(s->path, '/'), *base = slash ? slash + 1 : s->path;
+    if (strcmp(base, want))
+        return;
+    s->paused = 1;
+    char *mark = malloc(strlen(s->path) + 8);
+    if (!mark)
+        return;
+    sprintf(mark, "%s.paused", s->path);
+    int fd = open(mark, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (fd >= 0)
+        close(fd);
+    free(mark);
+    for (;;)
+        pause();
+}
+
 enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,
                                  struct sph_err *err)
 {
-    return write_all(s->fd, s->path, data, len, err);
+    enum sph_status st = write_all(s->fd, s->path, data, len, err);
+    if (!st)
+        test_pause(s);
+    return st;
+}
+
+/* Makes a rename in the directory of path durable. */
+static void sync_dir_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    char *dir = slash ? strndup(path, (size_t)(slash - path) + 1) : strdup(".");
+    if (!dir)
+        return;
+    int fd = open(dir, O_RDONLY | O_DIRECTORY);
+    if (fd >= 0) {
+        (void)fsync(fd); /* not every file system syncs directories */
+        close(fd);
+    }
+    free(dir);
+}
+
+enum sph_status sph_fsync_path(const char *path, struct sph_err *err)
+{
+    int fd = open(path, O_RDONLY);
+    if (fd < 0)
+        return sph_fail(err, SPH_EFAIL, "%s: cannot open: %s", path, strerror(errno));
+    enum sph_status st = SPH_OK;
+    if (fsync(fd) != 0 && errno != EINVAL && errno != EROFS)
+        st = sph_fail(err, SPH_EFAIL, "%s: cannot flush to the disk: %s", path, strerror(errno));
+    close(fd);
+    return st;
 }
 
 enum sph_status sph_stream_commit(struct sph_stream *s, struct sph_err *err)
 {
     enum sph_status st = SPH_OK;
-    if (close(s->fd) != 0)
+    /* on the disk before it gets its name: after a power loss the file is
+     * the old one or the whole new one */
+    if (fsync(s->fd) != 0 && errno != EINVAL && errno != EROFS)
+        st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", s->path, strerror(errno));
+    if (close(s->fd) != 0 && !st)
         st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", s->path, strerror(errno));
     s->fd = -1;
     if (!st && rename(s->tmp, s->path) != 0)
         st = sph_fail(err, SPH_EFAIL, "%s: cannot rename %s: %s", s->path, s->tmp, strerror(errno));
+    if (!st)
+        sync_dir_of(s->path);
     if (st)
         unlink(s->tmp);
     free(s->tmp);

@@ -24,10 +24,12 @@ enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t
 struct sph_stream {
     int fd;
     char *path, *tmp;
+    int paused; /* the test hook (fileio.c) has fired */
 };
 enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct sph_err *err);
 enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,
                                  struct sph_err *err);
+/* Flushes the file to the disk, then renames it to its name. */
 enum sph_status sph_stream_commit(struct sph_stream *s, struct sph_err *err);
 void sph_stream_abort(struct sph_stream *s);
 
@@ -50,6 +52,9 @@ enum sph_status outset_init(struct outset *set, const char *dir, struct sph_err 
 struct strbuf *outset_add(struct outset *set, const char *name);
 enum sph_status outset_commit(struct outset *set, struct sph_err *err);
 void outset_free(struct outset *set);
+
+/* Flushes a file's data to the disk (fsync). */
+enum sph_status sph_fsync_path(const char *path, struct sph_err *err);
 
 /* dir + "/" + name, malloc'ed */
 char *sph_path_join(const char *dir, const char *name);

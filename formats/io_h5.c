@@ -5,6 +5,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+#include <math.h>
 #include <unistd.h>
 
 const struct io_h5_dataset io_h5_datasets[IO_H5_NDATASETS] = {
@@ -21,8 +25,18 @@ struct io_h5 {
     size_t buf_n;
 };
 
-/* HDF5 prints its own error stack by default; messages are ours. */
-static void quiet_hdf5(void) { H5Eset_auto2(H5E_DEFAULT, NULL, NULL); }
+/* HDF5 prints its own error stack by default; messages are ours. Its
+ * exit-time cleanup is turned off (before the library starts): after a
+ * failed close (a full disk) it closes the file again and crashes. */
+static void quiet_hdf5(void)
+{
+    static int done;
+    if (done)
+        return;
+    done = 1;
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
 
 static enum sph_status h5fail(struct sph_err *err, const char *path, const char *what)
 {
@@ -151,10 +165,40 @@ static int put_dataset(hid_t group, const char *name, size_t n, int ncomp, hid_t
     return ok;
 }
 
+/* HDF5 updates its metadata in place: a snapshot write that fails for
+ * want of space can leave the whole file unreadable. So the room a snapshot
+ * needs (its datasets and a margin for metadata) is checked first, against
+ * the free space and the file-size limit, and the file is not touched when
+ * it is short. */
+static enum sph_status check_room(const struct io_h5 *h, size_t n, int real_bytes, int number,
+                                  struct sph_err *err)
+{
+    const double need = (double)n * (5.0 * real_bytes + 2.0) + 256.0 * 1024.0;
+    struct stat fs;
+    const double size = stat(h->tmp, &fs) == 0 ? (double)fs.st_size : 0;
+    struct statvfs vfs;
+    double room = INFINITY;
+    if (statvfs(h->tmp, &vfs) == 0)
+        room = (double)vfs.f_bavail * (double)vfs.f_frsize;
+    struct rlimit lim;
+    if (getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY &&
+        (double)lim.rlim_cur - size < room)
+        room = (double)lim.rlim_cur - size;
+    if (need <= room)
+        return SPH_OK;
+    return sph_fail(err, SPH_EFAIL, "%s: no room for snapshot %d: it needs about %.1f MB, %.1f MB "
+                    "%s (the file keeps its earlier snapshots; once there is room, "
+                    "sphsolve --resume continues the run)", h->tmp, number, need / 1e6,
+                    room > 0 ? room / 1e6 : 0.0,
+                    room < (double)vfs.f_bavail * (double)vfs.f_frsize ? "are left below the "
+                    "file-size limit" : "are free on its disk");
+}
+
 enum sph_status io_h5_write(struct io_h5 *h, const struct io_h5_meta *meta, size_t n,
                             const struct io_col cols[IO_PART_NCOL], const int *slot,
                             const int *in_domain, struct sph_err *err)
 {
+    SPH_TRY(check_room(h, n, cols[PART_X].f ? 4 : 8, meta->number, err));
     if (h->buf_n < n) {
         void *b = realloc(h->buf, (n ? n : 1) * 2 * sizeof(double));
         if (!b)
@@ -231,11 +275,13 @@ enum sph_status io_h5_close(struct io_h5 *h, int keep, struct sph_err *err)
         return SPH_OK;
     enum sph_status st = SPH_OK;
     if (H5Fclose(h->file) < 0 && keep)
-        st = h5fail(err, h->tmp, "close the file");
+        st = h5fail(err, h->tmp, "close the file (it keeps its partial name)");
     if (keep && !st && rename(h->tmp, h->path) != 0)
         st = sph_fail(err, SPH_EFAIL, "%s: cannot rename to %s: %s", h->tmp, h->path,
                       strerror(errno));
-    if (!keep || st)
+    /* a file that could not be closed keeps the snapshots written before:
+     * it stays as NAME.partial, which a resumed run continues */
+    if (!keep)
         remove(h->tmp);
     free(h->buf);
     free(h->path);

@@ -19,6 +19,7 @@ set(SPH_SOLVER_SOURCES
     integrator/predictor_corrector.c
     energy.c
     output.c
+    resume.c
     report.c
     simulation.c
 )

@@ -75,7 +75,9 @@ static enum sph_status ensure_list(struct sph_cells *c, int kind, size_t n, stru
     return SPH_OK;
 }
 
-enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
+/* The container (the boundary particles' extent) and the grid, from the
+ * particle positions of a new run or a legacy restart. */
+static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
 {
     struct sph_params *k = &run->par;
     struct sph_cells *c = &run->cells;
@@ -115,8 +117,6 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     run->zmax_ini = zmax;
     run->xtrash = R(2.0) * xmax;
     run->ztrash = R(0.0);
-    k->one_over_h = R(1.0) / k->h;
-    k->one_over_2h = R(1.0) / (R(2.0) * k->h);
     sph_real fx = (xmax - xmin) * k->one_over_2h, fz = (zmax - zmin) * k->one_over_2h;
     if (!(fx >= 0 && fz >= 0 && fx < 1e8 && fz < 1e8))
         return sph_fail(err, SPH_EINPUT,
@@ -130,6 +130,14 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     c->nct = c->ncx * c->ncz;
     c->ncz_ini = c->ncz;
     c->nct_ini = c->nct;
+    return SPH_OK;
+}
+
+enum sph_status cells_setup(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_params *k = &run->par;
+    struct sph_cells *c = &run->cells;
+    const size_t n = run->p.n, nb = (size_t)k->nb;
     c->cell_of = malloc((n ? n : 1) * sizeof *c->cell_of);
     c->sort_order = malloc((n ? n : 1) * sizeof *c->sort_order);
     if (!c->cell_of || !c->sort_order)
@@ -153,6 +161,12 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     if (!st)
         st = ensure_list(c, KIND_FLUID, n - nb, err);
     return st;
+}
+
+enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
+{
+    SPH_TRY(cells_geometry(run, err));
+    return cells_setup(run, err);
 }
 
 /* Counting sort of particles [i0, i1) into the lists of one kind; the

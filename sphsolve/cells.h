@@ -5,8 +5,13 @@
 
 #include "run.h"
 
-/* Domain limits and the initial grid, from the particle extents. */
+/* Domain limits and the initial grid, from the particle extents; then
+ * cells_setup. */
 enum sph_status cells_init(struct sph_run *run, struct sph_err *err);
+/* The lists for the grid already in run (a resumed run restores it):
+ * buffers, the fixed boundaries binned (and, in the default build, stored
+ * in cell order). */
+enum sph_status cells_setup(struct sph_run *run, struct sph_err *err);
 /* The "N()" block of every integrator stage: remove or wrap particles
  * that left the domain, adjust the grid height, and rebuild the lists. */
 enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err);

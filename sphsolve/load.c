@@ -14,6 +14,7 @@
 #include "io_part.h"
 #include "io_restart.h"
 #include "particles.h"
+#include "resume.h"
 
 struct indat_ctx {
     const char *path;
@@ -429,7 +430,9 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     enum sph_status st = sph_read_file(path, &text, &len, err);
     if (!st)
         st = io_indat_read_lines(text, len, path, &d, lines, err);
-    free(text);
+    /* kept: a resume snapshot checks that the case is still the same */
+    run->indat_text = text;
+    run->indat_len = len;
     if (!st) {
         struct indat_ctx x = {path, lines};
         st = check_indat(&x, &d, err);
@@ -460,6 +463,16 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     run->time = 0;
     run->dt = run->par.dt_initial;
     run->ddt_p = run->ddt_c = run->dt;
+    if (run->resume) {
+        /* the whole state, grid included, from the snapshot */
+        int found;
+        SPH_TRY(resume_read(run, &found, err));
+        if (found) {
+            run->resumed = 1;
+            SPH_TRY(load_objects(run, err));
+            return cells_setup(run, err);
+        }
+    }
 
     /* restart: RESTART says where the last run stopped */
     int part = -1; /* the PART_nnnn to continue from; -1: IPART */
@@ -494,6 +507,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
 
 void run_free(struct sph_run *run)
 {
+    free(run->indat_text);
+    run->indat_text = NULL;
     particles_free(&run->p);
     cells_free(&run->cells);
 }

@@ -1,13 +1,17 @@
 /* sphsolve: runs a case directory written by sphgen (or by the legacy
  * SPHYSICSgen_2D) and writes the legacy output files into it. */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "load.h"
 #include "output.h"
 #include "parallel.h"
+#include "fileio.h"
 #include "report.h"
+#include "resume.h"
 #include "simulation.h"
 #include "sph_version.h"
 
@@ -32,6 +36,10 @@ static void usage(FILE *fp)
           "                       files written\n"
           "      --check          read and check the case, then stop (exit 0 if it\n"
           "                       would run)\n"
+          "      --resume         continue the interrupted run in DIR from its last\n"
+          "                       snapshot (RESUME.bin, written after every PART output):\n"
+          "                       the finished files are those of an uninterrupted run;\n"
+          "                       without a snapshot the run starts from the beginning\n"
           "      --trace          write a PART file after every step (the legacy trick\n"
           "                       of INDAT out = 1e-5, trec_ini = -1e-5, without\n"
           "                       editing INDAT)\n"
@@ -45,8 +53,11 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
     const char *dir = ".";
-    int quiet = 0, verbose = 0, trace = 0, check = 0, ndirs = 0;
+    int quiet = 0, verbose = 0, trace = 0, check = 0, ndirs = 0, resume = 0, output_given = 0;
     int out_legacy = 1, out_hdf5 = 0;
+    /* a file-size limit (ulimit -f) makes writes fail with EFBIG, reported
+     * like a full disk, instead of killing the run */
+    signal(SIGXFSZ, SIG_IGN);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
@@ -62,7 +73,10 @@ int main(int argc, char **argv)
             quiet = 1;
         } else if (!strcmp(a, "-v") || !strcmp(a, "--verbose")) {
             verbose = 1;
+        } else if (!strcmp(a, "--resume")) {
+            resume = 1;
         } else if (!strcmp(a, "--output")) {
+            output_given = 1;
             const char *list = i + 1 < argc ? argv[++i] : "";
             out_legacy = out_hdf5 = 0;
             for (const char *c = list; *c;) {
@@ -117,12 +131,32 @@ int main(int argc, char **argv)
     run.out_legacy = out_legacy;
     run.out_hdf5 = out_hdf5;
     run.trace = trace;
+    run.resume = resume;
     struct sph_err err = {{0}};
     enum sph_status st = load_case(&run, dir, &err);
     if (st) {
         fprintf(stderr, "sphsolve: %s\n", err.msg);
         run_free(&run);
         return st;
+    }
+    if (run.resumed) {
+        /* the snapshot's output options, unless given again */
+        if (output_given) {
+            run.out_legacy = out_legacy;
+            run.out_hdf5 = out_hdf5;
+        }
+        run.trace |= trace;
+        if (!quiet)
+            printf("%s: resuming at step %ld, t = %.9g s, after PART_%04d (%s)\n", dir, run.itime,
+                   (double)run.time, run.ngrab, RESUME_FILE);
+    } else if (resume && !quiet) {
+        printf("%s: no %s yet: the run starts from the beginning\n", dir, RESUME_FILE);
+    } else if (!quiet && !check) {
+        char *snap = sph_path_join(dir, RESUME_FILE);
+        if (snap && access(snap, F_OK) == 0)
+            printf("note: %s holds the snapshot of an earlier run; this new run replaces it "
+                   "(sphsolve --resume would have continued that run)\n", dir);
+        free(snap);
     }
     report_start(&run, dir);
     if (check) {

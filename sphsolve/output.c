@@ -3,7 +3,9 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <stdlib.h>
+#include <dirent.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "energy.h"
@@ -36,7 +38,9 @@ static void remember(struct sph_run *run, const char *name)
         run->written[run->nwritten++] = s;
 }
 
-/* Appends text to DIR/name in one write: a line is either there or not. */
+/* Appends text to DIR/name in one write: a line is either there or not.
+ * A write that fails part-way (a full disk) is cut back off, so the file
+ * ends with a whole line. */
 static enum sph_status append_text(struct sph_run *run, const char *name, const struct strbuf *sb,
                                    int truncate, struct sph_err *err)
 {
@@ -48,16 +52,23 @@ static enum sph_status append_text(struct sph_run *run, const char *name, const 
     if (fd < 0) {
         st = sph_fail(err, SPH_EFAIL, "%s: cannot open: %s", path, strerror(errno));
     } else {
+        struct stat before;
+        const off_t start = fstat(fd, &before) == 0 ? before.st_size : -1;
         size_t off = 0;
         while (off < sb->len) {
             ssize_t w = write(fd, sb->data + off, sb->len - off);
             if (w < 0 && errno == EINTR)
                 continue;
             if (w <= 0) {
-                st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
+                st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path,
+                              strerror(w < 0 ? errno : ENOSPC));
                 break;
             }
             off += (size_t)w;
+        }
+        if (st && off > 0 && start >= 0 && ftruncate(fd, start) != 0) {
+            size_t n = strlen(err->msg);
+            snprintf(err->msg + n, sizeof err->msg - n, "; its last line is incomplete");
         }
         if (close(fd) != 0 && !st)
             st = sph_fail(err, SPH_EFAIL, "%s: write error: %s", path, strerror(errno));
@@ -83,8 +94,58 @@ static enum sph_status write_whole(struct sph_run *run, const char *name, const 
     return st;
 }
 
+/* Cuts DIR/name back to `bytes` (what it held at the snapshot). */
+static enum sph_status cut_back(struct sph_run *run, const char *name, long long bytes,
+                                struct sph_err *err)
+{
+    char *path = sph_path_join(run->dir, name);
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    struct stat st;
+    enum sph_status rc = SPH_OK;
+    if (stat(path, &st) != 0)
+        rc = sph_fail(err, SPH_EINPUT, "%s: cannot resume: %s (the snapshot has %lld bytes of it)",
+                      path, strerror(errno), bytes);
+    else if ((long long)st.st_size < bytes)
+        rc = sph_fail(err, SPH_EINPUT, "%s: cannot resume: %lld bytes, the snapshot had %lld "
+                      "(the file was cut or replaced)", path, (long long)st.st_size, bytes);
+    else if ((long long)st.st_size > bytes && truncate(path, (off_t)bytes) != 0)
+        rc = sph_fail(err, SPH_EFAIL, "%s: cannot cut back to %lld bytes: %s", path, bytes,
+                      strerror(errno));
+    free(path);
+    return rc;
+}
+
+/* Removes what a killed writer left: ".NAME.tmpXXXXXX" (fileio.c) beside
+ * the outputs. */
+static void remove_temporaries(struct sph_run *run)
+{
+    DIR *d = opendir(run->dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *s = e->d_name, *t = strstr(s, ".tmp");
+        if (s[0] != '.' || !t || strlen(t) != 10 || t <= s + 1)
+            continue;
+        char *path = sph_path_join(run->dir, s);
+        if (path && unlink(path) == 0 && run->verbose)
+            fprintf(run->log, "removed %s, left by the interrupted run\n", path);
+        free(path);
+    }
+    closedir(d);
+}
+
+enum sph_status output_resume(struct sph_run *run, struct sph_err *err)
+{
+    remove_temporaries(run);
+    SPH_TRY(cut_back(run, "DT", run->resume_dt_bytes, err));
+    return cut_back(run, "ENERGY", run->resume_energy_bytes, err);
+}
+
 enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *err)
 {
+    remove_temporaries(run);
     struct strbuf sb;
     sb_init(&sb);
     enum sph_status st = SPH_OK;
@@ -128,6 +189,34 @@ static void part_cols(const struct sph_run *run, const sph_pos *x, const sph_pos
 #endif
 }
 
+/* A resumed run adds to the interrupted run's file: it must hold the
+ * snapshot the resume starts from (later ones are written again). */
+static enum sph_status h5_check_resumable(struct sph_run *run, const char *path,
+                                          struct sph_err *err)
+{
+    if (run->ngrab < 1)
+        return SPH_OK;
+    char partial[4200];
+    snprintf(partial, sizeof partial, "%s.partial", path);
+    const char *name = access(partial, F_OK) == 0 ? partial : path;
+    struct io_h5_reader *r;
+    enum sph_status st = io_h5_open(&r, name, err);
+    if (st) {
+        sph_err_prefix(err, "cannot resume the HDF5 output (resume with --output legacy to go on "
+                       "without it)");
+        return st;
+    }
+    size_t i = 0, n = io_h5_count(r);
+    while (i < n && io_h5_snapshot(r, i)->number != run->ngrab)
+        i++;
+    io_h5_reader_close(r);
+    if (i == n)
+        return sph_fail(err, SPH_EINPUT, "%s: cannot resume the HDF5 output: it has no snapshot "
+                        "%d, the one the resume starts from (resume with --output legacy to go "
+                        "on without it)", name, run->ngrab);
+    return SPH_OK;
+}
+
 enum sph_status output_h5_open(struct sph_run *run, struct sph_err *err)
 {
     if (!run->out_hdf5)
@@ -140,8 +229,10 @@ enum sph_status output_h5_open(struct sph_run *run, struct sph_err *err)
     char *path = sph_path_join(run->dir, "PART.h5");
     if (!path)
         return sph_fail(err, SPH_EFAIL, "out of memory");
-    const int restart = run->par.restart == 1 || run->par.restart == 3;
-    enum sph_status st = io_h5_create(&run->h5, path, &info, restart, err);
+    const int restart = run->resumed || run->par.restart == 1 || run->par.restart == 3;
+    enum sph_status st = run->resumed ? h5_check_resumable(run, path, err) : SPH_OK;
+    if (!st)
+        st = io_h5_create(&run->h5, path, &info, restart, err);
     free(path);
     return st;
 }

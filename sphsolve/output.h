@@ -11,6 +11,9 @@
 #include "run.h"
 
 enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *err);
+/* A resumed run (resume.h): DT and ENERGY cut back to their lengths at the
+ * snapshot, temporaries of the interrupted writers removed. */
+enum sph_status output_resume(struct sph_run *run, struct sph_err *err);
 enum sph_status output_part(struct sph_run *run, struct sph_err *err);
 enum sph_status output_detpart(struct sph_run *run, struct sph_err *err);
 enum sph_status output_epart(struct sph_run *run, struct sph_err *err);

@@ -15,6 +15,9 @@ void params_derive(struct sph_run *run)
     k->vnorm_mass = k->lattice == 1 ? R(1.0) : k->lattice == 2 ? R(0.5) : R(0.0);
     k->nstart = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? k->nb + 1 : 1;
     k->two_h = R(2.0) * k->h;
+    /* the cell grid's constants (the legacy's ini_divide) */
+    k->one_over_h = R(1.0) / k->h;
+    k->one_over_2h = R(1.0) / (R(2.0) * k->h);
     k->h2 = k->h * k->h;
     k->fourh2 = R(4.) * k->h2;
     kernel_init(k, SPH_OPT(run, kernel), pi);

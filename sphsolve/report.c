@@ -58,7 +58,7 @@ void report_start(struct sph_run *run, const char *dir)
     fprintf(o, "%s\n", run->gate.on ? "; moving gate" : "");
     fprintf(o, "  time       dt = %.6g s (%s), tmax = %.6g s, output every %.6g s%s\n",
             (double)run->dt, k->variable_dt ? "variable" : "fixed", (double)k->tmax,
-            (double)k->out, run->itime ? " (restart)" : "");
+            (double)k->out, run->resumed ? " (resumed)" : run->itime ? " (restart)" : "");
     if (k->variable_dt)
         fprintf(o, "             CFL number %.6g\n", (double)k->cfl);
     fprintf(o, "  build      %s arithmetic, %s, %d thread(s)\n", SPH_REAL_NAME,

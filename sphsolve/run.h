@@ -129,6 +129,14 @@ struct sph_run {
     int moving_objects; /* any of gate / wavemaker / wedge / bodies */
     long removed;       /* particles that left the domain */
 
+    /* resume (resume.h) */
+    int resume;                /* --resume: continue from RESUME.bin */
+    int resumed;               /* the state came from RESUME.bin */
+    char *indat_text;          /* INDAT as read, kept in the snapshot */
+    size_t indat_len;
+    long long resume_dt_bytes; /* DT and ENERGY lengths at the snapshot */
+    long long resume_energy_bytes;
+
     /* output */
     struct sph_indat indat; /* as read, for the HDF5 file's attributes */
     int out_legacy;         /* PART_nnnn / DETPART_nnnn text files (--output legacy) */

@@ -9,6 +9,7 @@
 #include "integrator/integrator.h"
 #include "output.h"
 #include "report.h"
+#include "resume.h"
 
 /* The first particle whose state is not finite, or whose density is not
  * positive; -1 when all are sound. */
@@ -57,16 +58,30 @@ static void save_last_good(struct sph_run *run, struct sph_err *err)
 enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
 {
     const struct sph_params *k = &run->par;
-    enum sph_status st = output_open(run, k->restart == 1 || k->restart == 3, err);
-    if (!st)
-        st = output_h5_open(run, err);
-    if (!st)
-        st = output_energy(run, err);
+    enum sph_status st;
+    if (run->resumed) {
+        /* the files as they were at the snapshot; the clocks came with it */
+        st = output_resume(run, err);
+        if (!st)
+            st = output_h5_open(run, err);
+    } else {
+        run->tdetail = 0;
+        run->ngrabdet = 0;
+        run->grab_e = 0;
+        st = output_open(run, k->restart == 1 || k->restart == 3, err);
+        if (!st)
+            st = output_h5_open(run, err);
+        if (!st)
+            st = resume_discard(run, err);
+        if (!st)
+            st = output_energy(run, err);
+        /* the first snapshot: a run killed before its first output resumes
+         * with its own options */
+        if (!st)
+            st = resume_write(run, err);
+    }
     if (st)
         return st;
-    run->tdetail = 0;
-    run->ngrabdet = 0;
-    run->grab_e = 0;
     while (run->time < k->tmax) {
         run->visc_dt = 0;
         run->ipoute = run->trace ||
@@ -121,8 +136,11 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
             if ((st = output_detpart(run, err)))
                 return st;
         }
+        /* between two steps, after an output: the state to resume from */
+        if (run->ipoute && (st = resume_write(run, err)))
+            return st;
     }
-    if ((st = output_epart(run, err)))
+    if ((st = resume_write(run, err)) || (st = output_epart(run, err)))
         return st;
     report_output(run, "EPART");
     return SPH_OK;

@@ -1,5 +1,5 @@
-# Test suite. Labels: unit, format, gen, errors, agreement, octave, long (whole
-# runs, minutes each).
+# Test suite. Labels: unit, format, gen, errors, agreement, octave, reliability,
+# long (whole runs, minutes each).
 # Tests that need the legacy reference (../shared/legacy, or $SPH_LEGACY_DIR)
 # report themselves skipped, with the reason, when it is absent.
 
@@ -250,6 +250,19 @@ foreach(c 1 2)
                    ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/Case${c} whole)
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
+# ---- reliability: exact resume after SIGKILL, output that cannot be written
+foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15")
+  list(GET r 0 name)
+  list(GET r 1 solver)
+  list(GET r 2 tmax)
+  string(REGEX REPLACE "_.*" "" case "${name}")
+  sph_test(resume_kill_${name} LABEL reliability
+           COMMAND bash ${SCRIPTS}/resume_kill.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:${solver}>
+                   $<TARGET_FILE:sphcompare> ${SPH_CASES}/${case}/${case}.txt ${tmax})
+endforeach()
+sph_test(output_faults LABEL reliability
+         COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
 # CI cannot pass with a skipped test: the log check, and the strict configure
 sph_test(ci_no_skips LABEL errors
          COMMAND bash ${SCRIPTS}/ci_no_skips_test.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}
@@ -279,3 +292,4 @@ sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FI
 include(${CMAKE_CURRENT_SOURCE_DIR}/hdf5_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/yaml_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/octave_tests.cmake OPTIONAL)
+

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# output_faults.sh SPHGEN SPHSOLVE SPHCOMPARE CASEFILE: output that cannot be
+# written stops the run with exit 1, naming the file and the cause, and
+# leaves no partial file: a file-size limit (ulimit -f) and a full disk (a
+# small tmpfs, in a private mount namespace) hit at several points, then the
+# run resumed once there is room gives the files of an uninterrupted run; a
+# read-only file system and a directory the user may not write to stop the
+# run before it writes anything.
+set -u
+sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4
+here=$(cd "$(dirname "$0")" && pwd)
+fail=0
+
+# what a failed run must leave: no temporaries, every PART file whole, DT
+# and ENERGY ending with a whole line; and the message naming file and cause
+after_failure() { # DIR LABEL ERRFILE REGEX
+    local f
+    ls -a "$1" | grep -E '^\..*\.tmp' && { echo "FAIL: $2: temporaries left"; fail=1; }
+    for f in "$1"/PART_[0-9]*; do
+        [ -e "$f" ] || continue
+        cmp -s "$f" "$ref/$(basename "$f")" || { echo "FAIL: $2: $(basename "$f") is partial"; fail=1; }
+    done
+    for f in DT ENERGY; do
+        [ ! -s "$1/$f" ] || [ "$(tail -c 1 "$1/$f" | od -An -c | tr -d ' ')" = '\n' ] ||
+            { echo "FAIL: $2: $f ends inside a line"; fail=1; }
+    done
+    grep -qE "$4" "$3" || { echo "FAIL: $2: expected /$4/ in: $(cat "$3")"; fail=1; }
+}
+# the resumed run against the uninterrupted one
+same_as_ref() { # DIR LABEL
+    "$sphcompare" --bits "$ref" "$1" > "$work/bits" || { echo "FAIL: $2: $(cat "$work/bits")"; fail=1; }
+    h5diff "$ref/PART.h5" "$1/PART.h5" > /dev/null 2>&1 || { echo "FAIL: $2: PART.h5 differs"; fail=1; }
+}
+
+if [ "${1:-}" = --disk ]; then
+    # inside the mount namespace: SIZE ... ; $work, $ref come from the caller
+    shift
+    sphgen=$1 sphsolve=$2 sphcompare=$3 work=$4 ref=$5
+    shift 5
+    disk=$work/disk
+    mkdir -p "$disk"
+    for size in "$@"; do
+        mount -t tmpfs -o "size=$size" tmpfs "$disk" || { echo "FAIL: mount tmpfs"; exit 1; }
+        cp -r "$work/gen" "$disk/run"
+        "$sphsolve" -q --output legacy,hdf5 "$disk/run" 2> "$work/err"
+        rc=$?
+        if [ $rc -ne 1 ]; then
+            echo "FAIL: full disk ($size): exit $rc, want 1"; fail=1
+        else
+            after_failure "$disk/run" "full disk ($size)" "$work/err" \
+                "$disk/run/[A-Za-z_0-9.]+: .*(No space left on device|no room for snapshot)"
+            echo "full disk ($size): $(head -n 1 "$work/err")"
+        fi
+        mount -o remount,size=256m "$disk"
+        # (the options again: a run that failed before its first snapshot starts afresh)
+        "$sphsolve" -q --resume --output legacy,hdf5 "$disk/run" ||
+            { echo "FAIL: full disk ($size): the resume exited $?"; fail=1; }
+        same_as_ref "$disk/run" "full disk ($size), resumed"
+        # a read-only file system: nothing can be written, nothing is
+        rm -rf "$disk/run" && cp -r "$work/gen" "$disk/run"
+        if [ "$size" = "$1" ]; then
+            mount -o remount,ro "$disk"
+            "$sphsolve" -q "$disk/run" 2> "$work/err"
+            rc=$?
+            [ $rc -eq 1 ] || { echo "FAIL: read-only: exit $rc, want 1"; fail=1; }
+            grep -q "$disk/run/DT: cannot open: Read-only file system" "$work/err" ||
+                { echo "FAIL: read-only: $(cat "$work/err")"; fail=1; }
+        fi
+        umount "$disk"
+    done
+    exit $fail
+fi
+
+command -v h5diff > /dev/null || { echo "SKIP: h5diff not installed (Debian: hdf5-tools)"; exit 77; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+chmod 755 "$work"
+(mkdir "$work/gen" && cd "$work/gen" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
+sed -i "31s/.*/0.1/" "$work/gen/INDAT"
+ref=$work/ref
+cp -r "$work/gen" "$ref"
+"$sphsolve" -q --output legacy,hdf5 "$ref" || { echo "FAIL: the uninterrupted run exited $?"; exit 1; }
+
+# a file-size limit, hit by a PART file, PART.h5 or RESUME.bin
+for kb in 300 700 1000 1300; do
+    rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
+    (ulimit -f $kb; exec "$sphsolve" -q --output legacy,hdf5 "$work/run") 2> "$work/err"
+    rc=$?
+    [ $rc -eq 1 ] || { echo "FAIL: ulimit -f $kb: exit $rc, want 1"; fail=1; continue; }
+    after_failure "$work/run" "ulimit -f $kb" "$work/err" \
+        "$work/run/[A-Za-z_0-9.]+: .*(File too large|no room for snapshot)"
+    echo "ulimit -f $kb: $(head -n 1 "$work/err")"
+    "$sphsolve" -q --resume --output legacy,hdf5 "$work/run" ||
+        { echo "FAIL: ulimit -f $kb: the resume exited $?"; fail=1; }
+    same_as_ref "$work/run" "ulimit -f $kb, resumed"
+done
+
+# a directory this user may not write to (as root: run as nobody)
+rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
+chmod 555 "$work/run"
+as_user=()
+[ "$(id -u)" -eq 0 ] && as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+"${as_user[@]}" "$sphsolve" -q "$work/run" 2> "$work/err"
+rc=$?
+chmod 755 "$work/run"
+[ $rc -eq 1 ] || { echo "FAIL: unwritable directory: exit $rc, want 1"; fail=1; }
+grep -q "$work/run/DT: cannot open: Permission denied" "$work/err" ||
+    { echo "FAIL: unwritable directory: $(cat "$work/err")"; fail=1; }
+[ "$(ls "$work/run" | wc -l)" -eq "$(ls "$work/gen" | wc -l)" ] ||
+    { echo "FAIL: unwritable directory: files appeared"; fail=1; }
+
+# a full disk, at several points, and a read-only file system, in a mount
+# namespace of their own (root, or a user namespace)
+ns=(unshare -m)
+[ "$(id -u)" -eq 0 ] || ns=(unshare -r -m)
+if ! "${ns[@]}" true 2> /dev/null; then
+    echo "SKIP: cannot make a mount namespace ('${ns[*]}') for the full-disk test"
+    exit 77
+fi
+"${ns[@]}" bash "$here/output_faults.sh" --disk "$sphgen" "$sphsolve" "$sphcompare" "$work" "$ref" \
+    1500k 1900k 2300k 2700k 3100k || fail=1
+[ $fail -eq 0 ] && echo "ok: file-size limit, full disk, read-only and unwritable directories"
+exit $fail
