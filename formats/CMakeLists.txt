@@ -1,5 +1,6 @@
 add_library(sphformats STATIC
     sph_error.c
+    sph_quote.c
     sph_array.c
     strbuf.c
     ftn_number.c

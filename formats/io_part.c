@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ftn_number.h"
+#include "sph_quote.h"
 
 const struct io_part_column io_part_columns[IO_PART_NCOL] = {
     {"x", "position x", "m"},       {"z", "position z", "m"},       {"u", "velocity x", "m/s"},
@@ -108,9 +109,11 @@ enum sph_status io_part_read(const char *text, size_t len, const char *name, lon
                 bad = ftn_parse_f64(text + q, t - q, &v);
             }
             if (bad || !isfinite(v)) {
+                char qt[SPH_QUOTE_CAP];
                 enum sph_status st =
-                    sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected a finite real number, got '%.*s'",
-                             name, line, io_part_columns[c].key, (int)(t - q), text + q);
+                    sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected a finite real number, got '%s'",
+                             name, line, io_part_columns[c].key,
+                             sph_quote(qt, sizeof qt, text + q, t - q));
                 io_part_free(p);
                 return st;
             }

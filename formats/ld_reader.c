@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "ftn_number.h"
+#include "sph_quote.h"
 
 enum item { ITEM_VALUE, ITEM_NULL, ITEM_EOF };
 
@@ -146,11 +147,9 @@ static enum sph_status report(struct ld_reader *r, const char *field, const char
     if (it == ITEM_EOF)
         return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got end of file", r->name,
                         r->line, field, what);
-    if (n > 40)
-        return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%.40s...'", r->name,
-                        r->item_line, field, what, tok);
-    return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%.*s'", r->name,
-                    r->item_line, field, what, (int)n, tok);
+    char q[SPH_QUOTE_CAP]; /* the token may be any bytes: a binary file */
+    return sph_fail(err, SPH_EINPUT, "%s:%d: %s: expected %s, got '%s'", r->name, r->item_line,
+                    field, what, sph_quote(q, sizeof q, tok, n));
 }
 
 enum kind { K_INT, K_F32, K_F64 };

@@ -17,6 +17,7 @@
 
 #include "case_check.h"
 #include "ftn_number.h"
+#include "sph_quote.h"
 
 #define TRY SPH_TRY
 
@@ -238,11 +239,13 @@ static enum sph_status build(struct ybuild *b, yaml_event_t *ev, int depth, stru
                              : ev->type == YAML_SEQUENCE_START_EVENT ? ev->data.sequence_start.tag
                                                                      : NULL;
     if (tag) {
-        /* "!!float 0.03" would be read as the string '0.03' */
+        /* "!!float 0.03" would be read as the string '0.03'; a tag's %XX
+         * escapes can give any byte */
+        char q[SPH_QUOTE_CAP];
         st = sph_fail(b->err, SPH_EINPUT,
-                      "%s:%d:%d: expected a value without a tag, got the tag '%.60s' (tags are "
+                      "%s:%d:%d: expected a value without a tag, got the tag '%s' (tags are "
                       "not supported in case files)",
-                      b->name, n->line, n->col, (const char *)tag);
+                      b->name, n->line, n->col, sph_quote_str(q, sizeof q, (const char *)tag));
         yaml_event_delete(ev);
         return st;
     }
@@ -268,10 +271,12 @@ static enum sph_status build(struct ybuild *b, yaml_event_t *ev, int depth, stru
         return st;
     }
     if (ev->type == YAML_ALIAS_EVENT) {
+        char q[SPH_QUOTE_CAP];
         st = sph_fail(b->err, SPH_EINPUT,
-                      "%s:%d:%d: expected a value, got the alias '*%.60s' (anchors and aliases "
+                      "%s:%d:%d: expected a value, got the alias '*%s' (anchors and aliases "
                       "are not supported in case files: write the value out)",
-                      b->name, n->line, n->col, (const char *)ev->data.alias.anchor);
+                      b->name, n->line, n->col,
+                      sph_quote_str(q, sizeof q, (const char *)ev->data.alias.anchor));
         yaml_event_delete(ev);
         return st;
     }
@@ -379,10 +384,17 @@ struct yat {
 
 enum { OPT = 0, REQ = 1 };
 
+/* Appends s, cut to fit (never inside a UTF-8 character). */
 static void path_cat(char *out, size_t *n, const char *s)
 {
-    while (*s && *n + 1 < YPATH)
-        out[(*n)++] = *s++;
+    while (*s) {
+        unsigned c = (unsigned char)*s;
+        size_t k = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC0 ? 2 : 1;
+        if (*n + k >= YPATH)
+            break;
+        for (size_t i = 0; i < k && *s; i++)
+            out[(*n)++] = *s++;
+    }
     out[*n] = '\0';
 }
 
@@ -407,17 +419,15 @@ static void path_item(char *out, const char *base, size_t i)
     path_cat(out, &n, idx);
 }
 
-/* 'text', cut after 40 bytes (not inside a UTF-8 character) with "...". */
+/* Room for pre and 'text' as quoted() writes them. */
+#define YQUOTE (SPH_QUOTE_CAP + 16)
+
+/* pre'text': the text made printable and cut after 40 characters with
+ * "..." (sph_quote.h); escapes in quoted YAML strings can give any byte. */
 static const char *quoted(const char *pre, const char *text, char *buf, size_t cap)
 {
-    if (strlen(text) > 40) {
-        int k = 40;
-        while (k > 0 && ((unsigned char)text[k] & 0xC0) == 0x80)
-            k--;
-        snprintf(buf, cap, "%s'%.*s...'", pre, k, text);
-    } else {
-        snprintf(buf, cap, "%s'%s'", pre, text);
-    }
+    char q[SPH_QUOTE_CAP];
+    snprintf(buf, cap, "%s'%s'", pre, sph_quote_str(q, sizeof q, text));
     return buf;
 }
 
@@ -438,7 +448,7 @@ static const char *got(const struct ynode *v, char *buf, size_t cap)
 static enum sph_status bad_tail(struct yr *y, const struct yat *a, const char *what,
                                 const char *tail)
 {
-    char buf[80];
+    char buf[YQUOTE];
     return sph_fail(y->err, SPH_EINPUT, "%s:%d:%d: %s: expected %s, got %s%s", y->name, a->line,
                     a->col, a->path, what, got(a->v, buf, sizeof buf), tail);
 }
@@ -523,8 +533,10 @@ static enum sph_status keys(struct yr *y, const struct ymap *m, const char *cons
                 if (n >= sizeof list)
                     break;
             }
-            char buf[80];
+            char buf[YQUOTE], qk[SPH_QUOTE_CAP];
             quoted("", k->text, buf, sizeof buf);
+            /* the path names the unknown key too: printable */
+            path_key(path, m->path, sph_quote_str(qk, sizeof qk, k->text));
             if (m->path[0])
                 return sph_fail(y->err, SPH_EINPUT,
                                 "%s:%d:%d: %s: expected a key of '%s' (%s), got %s", y->name,
@@ -535,7 +547,7 @@ static enum sph_status keys(struct yr *y, const struct ymap *m, const char *cons
         }
         for (size_t j = 0; j < i; j += 2) {
             const struct ynode *first = m->n->kid[j];
-            char buf[80];
+            char buf[YQUOTE];
             if (strcmp(first->text, k->text) == 0)
                 return sph_fail(y->err, SPH_EINPUT,
                                 "%s:%d:%d: %s: expected each key once, got %s a second time "
@@ -1290,10 +1302,12 @@ static enum sph_status read_range(struct yr *y, const struct ymap *m, int axis, 
     TRY(refuse(y, &ahi, case_check_finite(*hi)));
     warn_at(y, &alo, case_warn_fill(axis, *lo, *hi, &t));
     const char *what = case_check_fill(y->c, axis, *lo, *hi, &t);
+    char q0[SPH_QUOTE_CAP], q1[SPH_QUOTE_CAP];
     if (what)
         return sph_fail(y->err, SPH_EINPUT, "%s:%d:%d: %s.%s, %s: expected %s, got '%s, %s'",
-                        y->name, alo.line, alo.col, m->path, klo, khi, what, alo.v->text,
-                        ahi.v->text);
+                        y->name, alo.line, alo.col, m->path, klo, khi, what,
+                        sph_quote_str(q0, sizeof q0, alo.v->text),
+                        sph_quote_str(q1, sizeof q1, ahi.v->text));
     return SPH_OK;
 }
 
