@@ -11,6 +11,14 @@ endif()
 
 option(SPH_WERROR "Treat compiler warnings as errors" OFF)
 option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# libFuzzer harnesses of the readers (tests/fuzz/fuzz_tests.cmake, label fuzz)
+option(SPH_FUZZ "Build the fuzzing harnesses of the file readers (needs clang)" OFF)
+if(SPH_FUZZ AND NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SPH_FUZZ=ON needs clang (libFuzzer), but the C compiler is "
+                      "${CMAKE_C_COMPILER_ID} (${CMAKE_C_COMPILER}). Configure a new build "
+                      "directory with -DCMAKE_C_COMPILER=clang (Debian 12: sudo apt-get "
+                      "install clang libclang-rt-14-dev).")
+endif()
 
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 # -ffp-contract=off: no fused multiply-add, so results match the legacy

@@ -299,14 +299,20 @@ struct io_h5_reader {
     struct io_h5_snapshot_info *snap;
 };
 
+/* One scalar attribute. Its dataspace is checked first: H5Aread writes as
+ * many values as the file says are there. */
 static int get_attr(hid_t loc, const char *name, hid_t mem_type, void *v)
 {
     if (H5Aexists(loc, name) <= 0)
         return 0;
     hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-    int ok = a >= 0 && H5Aread(a, mem_type, v) >= 0;
-    if (a >= 0)
-        H5Aclose(a);
+    if (a < 0)
+        return 0;
+    hid_t sp = H5Aget_space(a);
+    int ok = sp >= 0 && H5Sget_simple_extent_npoints(sp) == 1 && H5Aread(a, mem_type, v) >= 0;
+    if (sp >= 0)
+        H5Sclose(sp);
+    H5Aclose(a);
     return ok;
 }
 
@@ -314,6 +320,52 @@ static int by_number(const void *a, const void *b)
 {
     const struct io_h5_snapshot_info *x = a, *y = b;
     return (x->number > y->number) - (x->number < y->number);
+}
+
+/* The number of a snapshot group's name, as io_h5_write spells it
+ * ("snapshot_%04d"); -1 for any other name. */
+static int snapshot_number(const char *name)
+{
+    const char *pre = "snapshot_";
+    size_t k = strlen(pre);
+    if (strncmp(name, pre, k))
+        return -1;
+    long v = 0;
+    const char *d = name + k;
+    size_t nd = 0;
+    for (; d[nd]; nd++) {
+        if (d[nd] < '0' || d[nd] > '9' || v > 99999999)
+            return -1;
+        v = 10 * v + (d[nd] - '0');
+    }
+    char again[32];
+    snprintf(again, sizeof again, "%04ld", v);
+    return nd && !strcmp(again, d) ? (int)v : -1;
+}
+
+/* A snapshot's row count and precision, from its density dataset: a 1-D
+ * dataset of 4- or 8-byte reals whose values lie in the file. The last
+ * check bounds what io_h5_read allocates by the file's size. */
+static int snapshot_rows(hid_t g, hsize_t file_size, struct io_h5_snapshot_info *s)
+{
+    hid_t d = H5Dopen2(g, "density", H5P_DEFAULT);
+    if (d < 0)
+        return 0;
+    hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
+    hsize_t dims[2] = {0, 0};
+    int ok = sp >= 0 && t >= 0 && H5Sget_simple_extent_ndims(sp) == 1 &&
+             H5Sget_simple_extent_dims(sp, dims, NULL) == 1 && H5Tget_class(t) == H5T_FLOAT;
+    size_t bytes = ok ? H5Tget_size(t) : 0;
+    ok = ok && (bytes == 4 || bytes == 8) && dims[0] <= file_size / bytes &&
+         H5Dget_storage_size(d) >= dims[0] * bytes;
+    s->n = ok ? (size_t)dims[0] : 0;
+    s->real_bytes = (int)bytes;
+    if (t >= 0)
+        H5Tclose(t);
+    if (sp >= 0)
+        H5Sclose(sp);
+    H5Dclose(d);
+    return ok;
 }
 
 enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sph_err *err)
@@ -335,21 +387,39 @@ enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sp
         return sph_fail(err, SPH_EINPUT, "%s: HDF5: cannot open the file", path);
     }
     H5G_info_t gi;
-    if (H5Gget_info(r->file, &gi) < 0 || !(r->snap = calloc(gi.nlinks + 1, sizeof *r->snap))) {
+    hsize_t file_size = 0;
+    if (H5Gget_info(r->file, &gi) < 0 || H5Fget_filesize(r->file, &file_size) < 0) {
         io_h5_reader_close(r);
-        return h5fail(err, path, "list the snapshots");
+        return sph_fail(err, SPH_EINPUT, "%s: HDF5: cannot list the snapshots", path);
     }
     enum sph_status st = SPH_OK;
+    /* the list grows with the snapshots found: the link count is the
+     * file's word */
+    size_t cap = 0;
     for (hsize_t i = 0; i < gi.nlinks && !st; i++) {
         char name[64];
-        if (H5Lget_name_by_idx(r->file, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
-                               H5P_DEFAULT) < 0)
+        ssize_t len = H5Lget_name_by_idx(r->file, ".", H5_INDEX_NAME, H5_ITER_INC, i, name,
+                                         sizeof name, H5P_DEFAULT);
+        H5L_info_t li;
+        int number = len > 0 && (size_t)len < sizeof name ? snapshot_number(name) : -1;
+        /* hard links only: a soft or external link could lead anywhere,
+         * another file included */
+        if (number < 0 ||
+            H5Lget_info_by_idx(r->file, ".", H5_INDEX_NAME, H5_ITER_INC, i, &li, H5P_DEFAULT) < 0 ||
+            li.type != H5L_TYPE_HARD)
             continue;
-        int number;
-        char extra;
-        if (sscanf(name, "snapshot_%d%c", &number, &extra) != 1)
-            continue;
+        if (r->n == cap) {
+            size_t ncap = cap ? 2 * cap : 16;
+            struct io_h5_snapshot_info *p = realloc(r->snap, ncap * sizeof *p);
+            if (!p) {
+                st = sph_fail(err, SPH_EFAIL, "%s: out of memory", path);
+                break;
+            }
+            r->snap = p;
+            cap = ncap;
+        }
         struct io_h5_snapshot_info *s = &r->snap[r->n];
+        memset(s, 0, sizeof *s);
         s->number = number;
         hid_t g = H5Gopen2(r->file, name, H5P_DEFAULT);
         long long step = 0;
@@ -357,25 +427,13 @@ enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sp
                  get_attr(g, "dt", H5T_NATIVE_DOUBLE, &s->dt) &&
                  get_attr(g, "step", H5T_NATIVE_LLONG, &step);
         s->step = (long)step;
-        hid_t d = ok ? H5Dopen2(g, "density", H5P_DEFAULT) : -1;
-        if (d >= 0) {
-            hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
-            hsize_t dims[2] = {0, 0};
-            ok = H5Sget_simple_extent_ndims(sp) == 1 && H5Sget_simple_extent_dims(sp, dims, NULL) == 1;
-            s->n = (size_t)dims[0];
-            s->real_bytes = (int)H5Tget_size(t);
-            H5Tclose(t);
-            H5Sclose(sp);
-            H5Dclose(d);
-        } else {
-            ok = 0;
-        }
+        ok = ok && snapshot_rows(g, file_size, s);
         if (g >= 0)
             H5Gclose(g);
         if (!ok)
             st = sph_fail(err, SPH_EINPUT,
                           "%s: %s: expected the attributes time, dt, step and a density "
-                          "dataset",
+                          "dataset of reals stored in the file",
                           path, name);
         r->n++;
     }
@@ -383,7 +441,8 @@ enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sp
         io_h5_reader_close(r);
         return st;
     }
-    qsort(r->snap, r->n, sizeof *r->snap, by_number);
+    if (r->n)
+        qsort(r->snap, r->n, sizeof *r->snap, by_number);
     *rp = r;
     return SPH_OK;
 }
@@ -418,17 +477,27 @@ const struct io_h5_snapshot_info *io_h5_snapshot(const struct io_h5_reader *r, s
     return i < r->n ? &r->snap[i] : NULL;
 }
 
+/* Reads dataset name of n rows of ncomp values into buf. Its shape, type
+ * (reals or integers of at most 8 bytes) and stored size are checked
+ * first: libhdf5 sizes its conversion buffer by what the file says. */
 static int get_dataset(hid_t g, const char *name, size_t n, int ncomp, hid_t mem_type, void *buf)
 {
     hid_t d = H5Dopen2(g, name, H5P_DEFAULT);
     if (d < 0)
         return 0;
-    hid_t sp = H5Dget_space(d);
+    hid_t sp = H5Dget_space(d), t = H5Dget_type(d);
     hsize_t dims[2] = {0, 0};
-    int rank = H5Sget_simple_extent_ndims(sp);
-    H5Sget_simple_extent_dims(sp, dims, NULL);
-    int ok = rank == (ncomp > 1 ? 2 : 1) && dims[0] == n && (ncomp == 1 || dims[1] == (hsize_t)ncomp);
-    H5Sclose(sp);
+    int rank = sp >= 0 ? H5Sget_simple_extent_ndims(sp) : -1;
+    int ok = rank == (ncomp > 1 ? 2 : 1) && H5Sget_simple_extent_dims(sp, dims, NULL) == rank &&
+             dims[0] == n && (ncomp == 1 || dims[1] == (hsize_t)ncomp);
+    H5T_class_t cls = t >= 0 ? H5Tget_class(t) : H5T_NO_CLASS;
+    size_t bytes = t >= 0 ? H5Tget_size(t) : 0;
+    ok = ok && (cls == H5T_FLOAT || cls == H5T_INTEGER) && bytes >= 1 && bytes <= 8 &&
+         H5Dget_storage_size(d) >= (hsize_t)n * (hsize_t)ncomp * bytes;
+    if (t >= 0)
+        H5Tclose(t);
+    if (sp >= 0)
+        H5Sclose(sp);
     ok = ok && H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0;
     H5Dclose(d);
     return ok;

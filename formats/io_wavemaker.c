@@ -3,6 +3,7 @@
 
 #include "ftn_number.h"
 #include "io_objects.h"
+#include "sph_array.h"
 
 void io_wavemaker_write(struct strbuf *sb, const struct sph_wavemaker_file *w)
 {
@@ -68,15 +69,23 @@ enum sph_status io_wavemaker_read(const char *text, size_t len, const char *name
                       r.line - 1, w->nfreq);
         goto fail;
     }
-    if (w->nfreq > 0) {
-        w->freq = calloc((size_t)w->nfreq, sizeof *w->freq);
-        if (!w->freq) {
+    /* the array grows with the components read, so that a count the file
+     * does not hold fails at its end instead of allocating it */
+    const int nfreq_line = r.line - 1;
+    size_t n = 0, cap = 0;
+    for (int i = 0; i < w->nfreq; i++) {
+        if (ld_at_eof(&r)) {
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:%d: Nfreq: expected %d wave components (4 lines each) after it, "
+                          "found %d",
+                          name, nfreq_line, w->nfreq, i);
+            goto fail;
+        }
+        struct sph_wave_component *c = SPH_PUSH(w->freq, n, cap);
+        if (!c) {
             io_wavemaker_free(w);
             return sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
         }
-    }
-    for (int i = 0; i < w->nfreq; i++) {
-        struct sph_wave_component *c = &w->freq[i];
         if ((st = ld_line_f32(&r, "A_wavemaker", &c->amplitude, err)) ||
             (st = ld_line_f32(&r, "Period", &c->period, err)) ||
             (st = ld_line_f32(&r, "Phase", &c->phase, err)) ||

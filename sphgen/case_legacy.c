@@ -235,16 +235,22 @@ static enum sph_status read_wavemaker(struct rd *x)
     }
     TRY(rd_2f64(x, "paddle ZMin", &w->zmin, "paddle ZMax", &w->zmax));
     TRY(rd_f32(x, "paddle start time", &w->t_start));
-    TRY(rd_int(x, "number of wave components (Nfreq)", &w->nfreq));
-    if (w->nfreq < 0)
-        w->nfreq = 0;
-    if (w->nfreq > 0) {
-        w->freq = calloc((size_t)w->nfreq, sizeof *w->freq);
-        if (!w->freq)
+    int nfreq = 0;
+    TRY(rd_int(x, "number of wave components (Nfreq)", &nfreq));
+    const int nfreq_line = x->line;
+    /* the array grows with the components read, so that a count the file
+     * does not hold stops at its end instead of allocating it */
+    size_t n = 0, cap = 0;
+    for (int k = 0; k < nfreq; k++) {
+        if (ld_at_eof(&x->r))
+            return sph_fail(x->err, SPH_EINPUT,
+                            "%s:%d: number of wave components (Nfreq): expected %d components "
+                            "(4 records each) after it, found %d",
+                            x->r.name, nfreq_line, nfreq, k);
+        struct case_wave_component *f = SPH_PUSH(w->freq, n, cap);
+        if (!f)
             return sph_fail(x->err, SPH_EFAIL, "out of memory");
-    }
-    for (int n = 0; n < w->nfreq; n++) {
-        struct case_wave_component *f = &w->freq[n];
+        w->nfreq = (int)n;
         if (w->type == 1)
             TRY(rd_f32(x, "wave amplitude", &f->amplitude));
         else

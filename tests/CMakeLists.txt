@@ -293,3 +293,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/hdf5_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/yaml_tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/octave_tests.cmake OPTIONAL)
 
+# ---- fuzzing harnesses of the readers (-DSPH_FUZZ=ON, clang)
+if(SPH_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake)
+endif()

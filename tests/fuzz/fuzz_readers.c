@@ -1,0 +1,503 @@
+/* Fuzzing harnesses of the file readers: one source, one row per reader in
+ * `readers` below.
+ *
+ * Built once per reader with -DFUZZ_READER=name as the libFuzzer target
+ * fuzz_<name> (tests/fuzz/fuzz_tests.cmake, -DSPH_FUZZ=ON, clang), and once
+ * without it and without libFuzzer as `fuzz_replay READER FILE|DIR...`,
+ * which runs saved inputs (tests/fuzz/regressions/READER/) through the
+ * same code in the normal build.
+ *
+ * Beyond what ASan, UBSan and LeakSanitizer catch, each run checks the
+ * readers' contract: the status is 0, 1 or 2; a failure has a message that
+ * is one printable line (no control bytes, valid UTF-8: sph_quote.h), and
+ * so are the notes and warnings; what a success returns is consistent
+ * (counts, finite particle values, and a count that reads back). A broken
+ * contract aborts, which libFuzzer reports as a crash. */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <hdf5.h>
+
+#include "case.h"
+#include "case_legacy.h"
+#include "case_yaml.h"
+#include "fileio.h"
+#include "io_dt.h"
+#include "io_energy.h"
+#include "io_h5.h"
+#include "io_indat.h"
+#include "io_matlabin.h"
+#include "io_normals.h"
+#include "io_objects.h"
+#include "io_part.h"
+#include "io_restart.h"
+#include "io_xdmf.h"
+#include "sph_quote.h"
+#include "strbuf.h"
+
+/* the name readers put in their messages */
+#define NAME "fuzz-input"
+
+static void die(const char *what, const char *text)
+{
+    char q[SPH_QUOTE_CAP];
+    fprintf(stderr, "fuzz_readers: %s: '%s'\n", what, text ? sph_quote_str(q, sizeof q, text) : "");
+    abort();
+}
+
+/* Text a person will read: one line, printable. */
+static void check_text(const char *what, const char *s)
+{
+    if (strchr(s, '\n'))
+        die(what, s); /* messages are one line: the caller adds the newline */
+    if (!sph_quote_is_clean(s))
+        die(what, s);
+}
+
+static void check_status(enum sph_status st, const struct sph_err *err)
+{
+    if (st == SPH_OK)
+        return;
+    if (st != SPH_EFAIL && st != SPH_EINPUT)
+        die("status is not 0, 1 or 2", NULL);
+    if (!memchr(err->msg, '\0', sizeof err->msg))
+        die("message not terminated", NULL);
+    if (!err->msg[0])
+        die("failure without a message", NULL);
+    if (!strstr(err->msg, NAME) && st == SPH_EINPUT)
+        die("message does not name the file", err->msg);
+    check_text("message is not printable", err->msg);
+    /* inputs are a few kB: running out of memory means the reader believed
+     * a count or size in the file (run_fuzz.sh lets allocations too large
+     * for ASan return NULL, so that libhdf5 survives its own) */
+    size_t n = strlen(err->msg), k = strlen("out of memory");
+    if (st == SPH_EFAIL && n >= k && !strcmp(err->msg + n - k, "out of memory"))
+        die("out of memory on a small input", err->msg);
+}
+
+/* Each status is checked; st is returned for the reader's own checks. */
+static enum sph_status checked(enum sph_status st, const struct sph_err *err)
+{
+    check_status(st, err);
+    return st;
+}
+
+/* Notes and warnings: lines of printable text. */
+static void check_lines(const char *what, const char *text, size_t len)
+{
+    size_t i = 0;
+    while (i < len) {
+        const char *eol = memchr(text + i, '\n', len - i);
+        if (!eol)
+            die("note or warning without a newline", text + i);
+        size_t n = (size_t)(eol - (text + i));
+        char *line = malloc(n + 1);
+        if (!line)
+            abort();
+        memcpy(line, text + i, n);
+        line[n] = '\0';
+        if (memchr(text + i, '\0', n))
+            die(what, "(a NUL byte)");
+        if (!sph_quote_is_clean(line))
+            die(what, line);
+        free(line);
+        i += n + 1;
+    }
+}
+
+/* ---- Case files */
+
+typedef enum sph_status (*case_reader)(const char *, size_t, const char *, struct sph_case *,
+                                       FILE *, FILE *, struct sph_err *);
+
+static void fuzz_case(const char *text, size_t len, case_reader read)
+{
+    char *nbuf = NULL, *wbuf = NULL;
+    size_t nlen = 0, wlen = 0;
+    FILE *notes = open_memstream(&nbuf, &nlen), *warnings = open_memstream(&wbuf, &wlen);
+    if (!notes || !warnings)
+        abort();
+    struct sph_case c;
+    struct sph_err err;
+    case_init(&c);
+    checked(read(text, len, NAME, &c, notes, warnings, &err), &err);
+    case_free(&c);
+    fclose(notes);
+    fclose(warnings);
+    check_lines("note is not printable", nbuf, nlen);
+    check_lines("warning is not printable", wbuf, wlen);
+    free(nbuf);
+    free(wbuf);
+}
+
+static void fuzz_case_legacy(const char *text, size_t len)
+{
+    fuzz_case(text, len, case_read_legacy);
+}
+
+static void fuzz_case_yaml(const char *text, size_t len) { fuzz_case(text, len, case_read_yaml); }
+
+/* ---- run files */
+
+static void fuzz_indat(const char *text, size_t len)
+{
+    struct sph_indat d;
+    struct sph_err err;
+    int lines[IO_INDAT_NFIELDS];
+    if (checked(io_indat_read_lines(text, len, NAME, &d, lines, &err), &err))
+        return;
+    /* one record per field, in order, inside the text */
+    size_t nl = 0;
+    for (size_t i = 0; i < len; i++)
+        nl += text[i] == '\n';
+    for (int i = 0; i < IO_INDAT_NFIELDS; i++)
+        if (lines[i] < 1 || (size_t)lines[i] > nl + 1 || (i && lines[i] <= lines[i - 1]))
+            die("INDAT field lines out of order", io_indat_fields[i].key);
+}
+
+static void fuzz_part(const char *text, size_t len)
+{
+    struct io_part p;
+    struct sph_err err;
+    /* every line, then the count found (must read again), then one more
+     * (must be refused) */
+    if (checked(io_part_read(text, len, NAME, -1, 0x7c, &p, &err), &err))
+        return;
+    size_t n = p.n;
+    for (int c = 0; c < IO_PART_NCOL; c++)
+        for (size_t k = 0; k < n; k++)
+            if (!isfinite(p.col[c][k]))
+                die("a particle value is not finite", io_part_columns[c].key);
+    io_part_free(&p);
+    if (checked(io_part_read(text, len, NAME, (long)n, 0, &p, &err), &err) || p.n != n)
+        die("the row count does not read back", NULL);
+    io_part_free(&p);
+    if (checked(io_part_read(text, len, NAME, (long)n + 1, 0, &p, &err), &err) != SPH_EINPUT)
+        die("one row more than the file has was accepted", NULL);
+    io_part_free(&p);
+}
+
+static void fuzz_restart(const char *text, size_t len)
+{
+    struct sph_restart r;
+    struct sph_err err;
+    checked(io_restart_read(text, len, NAME, &r, &err), &err);
+}
+
+static void fuzz_normals(const char *text, size_t len)
+{
+    struct sph_normal *rows = NULL;
+    size_t n = 0;
+    struct sph_err err;
+    enum sph_status st = checked(io_normals_read(text, len, NAME, -1, &rows, &n, &err), &err);
+    free(rows);
+    if (st)
+        return;
+    size_t n2 = 0;
+    rows = NULL;
+    st = checked(io_normals_read(text, len, NAME, (long)n, &rows, &n2, &err), &err);
+    free(rows);
+    if (st || n2 != n)
+        die("the row count does not read back", NULL);
+    rows = NULL;
+    st = checked(io_normals_read(text, len, NAME, (long)n + 1, &rows, &n2, &err), &err);
+    free(rows);
+    if (st != SPH_EINPUT)
+        die("one row more than the file has was accepted", NULL);
+}
+
+static void fuzz_gate(const char *text, size_t len)
+{
+    struct sph_gate_file g;
+    struct sph_err err;
+    checked(io_gate_read(text, len, NAME, &g, &err), &err);
+    io_gate_free(&g);
+}
+
+static void fuzz_obstacle(const char *text, size_t len)
+{
+    struct sph_obstacle_file o;
+    struct sph_err err;
+    checked(io_obstacle_read(text, len, NAME, &o, &err), &err);
+    io_obstacle_free(&o);
+}
+
+static void fuzz_wavemaker(const char *text, size_t len)
+{
+    struct sph_wavemaker_file w;
+    struct sph_err err;
+    if (!checked(io_wavemaker_read(text, len, NAME, &w, &err), &err) && w.nfreq > 0 && !w.freq)
+        die("wave components counted but not returned", NULL);
+    io_wavemaker_free(&w);
+}
+
+static void fuzz_bodies(const char *text, size_t len)
+{
+    struct sph_bodies_file b;
+    struct sph_err err;
+    checked(io_bodies_read(text, len, NAME, &b, &err), &err);
+    io_bodies_free(&b);
+}
+
+static void fuzz_wedge(const char *text, size_t len)
+{
+    struct sph_wedge_file w;
+    struct sph_err err;
+    checked(io_wedge_read(text, len, NAME, &w, &err), &err);
+}
+
+static void fuzz_dt(const char *text, size_t len)
+{
+    struct sph_dt_row *rows = NULL;
+    size_t n = 0;
+    struct sph_err err;
+    checked(io_dt_read(text, len, NAME, &rows, &n, &err), &err);
+    free(rows);
+}
+
+static void fuzz_energy(const char *text, size_t len)
+{
+    struct sph_energy_row *rows = NULL;
+    size_t n = 0;
+    struct sph_err err;
+    checked(io_energy_read(text, len, NAME, &rows, &n, &err), &err);
+    free(rows);
+}
+
+static void fuzz_matlabin(const char *text, size_t len)
+{
+    struct sph_matlabin m;
+    struct sph_err err;
+    checked(io_matlabin_read(text, len, NAME, &m, &err), &err);
+}
+
+/* ---- PART.h5: the input becomes a file, read as sphsolve and sphconvert
+ * read it */
+
+static char h5_path[4096];
+
+static void h5_remove(void)
+{
+    if (h5_path[0])
+        unlink(h5_path);
+}
+
+static void fuzz_h5_reader(struct io_h5_reader *r);
+
+static void fuzz_h5(const char *text, size_t len)
+{
+    if (!h5_path[0]) {
+        /* one file per process (libFuzzer's -fork children each have theirs),
+         * named like the runs' files so that messages name it */
+        const char *dir = getenv("TMPDIR");
+        snprintf(h5_path, sizeof h5_path, "%s/" NAME "-XXXXXX", dir && *dir ? dir : "/tmp");
+        int fd = mkstemp(h5_path);
+        if (fd < 0) {
+            perror(h5_path);
+            abort();
+        }
+        close(fd);
+        atexit(h5_remove);
+    }
+    FILE *fp = fopen(h5_path, "wb");
+    if (!fp || fwrite(text, 1, len, fp) != len || fclose(fp) != 0) {
+        perror(h5_path);
+        abort();
+    }
+    /* files, groups, datasets and attributes the reader leaves open
+     * (here or in io_h5_read) are leaks LeakSanitizer cannot see: HDF5
+     * keeps them reachable */
+    struct io_h5_reader *r;
+    struct sph_err err;
+    if (!checked(io_h5_open(&r, h5_path, &err), &err)) {
+        fuzz_h5_reader(r);
+        io_h5_reader_close(r);
+    }
+    if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0)
+        die("the HDF5 reader left objects open", NULL);
+}
+
+/* What sphsolve and sphconvert do with an opened file. */
+static void fuzz_h5_reader(struct io_h5_reader *r)
+{
+    struct sph_err err;
+    int np, nb, nbf;
+    io_h5_file_info(r, &np, &nb, &nbf);
+    struct sph_indat indat;
+    io_h5_file_indat(r, &indat);
+    size_t count = io_h5_count(r);
+    if (io_h5_snapshot(r, count))
+        die("a snapshot past the count", NULL);
+    for (size_t i = 0; i < count; i++) {
+        const struct io_h5_snapshot_info *s = io_h5_snapshot(r, i);
+        if (!s || (i && s->number < io_h5_snapshot(r, i - 1)->number))
+            die("snapshots not in ascending number", NULL);
+        struct io_part p;
+        int8_t *kind = NULL;
+        uint8_t *out = NULL;
+        /* as sphconvert reads it (every dataset), then as sphsolve does */
+        if (!checked(io_h5_read(r, i, &p, &kind, &out, &err), &err) && p.n != s->n)
+            die("a snapshot read with another row count", NULL);
+        io_part_free(&p);
+        free(kind);
+        free(out);
+        checked(io_h5_read(r, i, &p, NULL, NULL, &err), &err);
+        io_part_free(&p);
+    }
+    /* the XDMF index is written from what the reader found */
+    struct strbuf sb;
+    sb_init(&sb);
+    io_xdmf_put(&sb, r, NAME ".h5");
+    sb_free(&sb);
+}
+
+/* ---- the table: adding a reader is a row here and its name in
+ * tests/fuzz/fuzz_tests.cmake */
+
+struct fuzz_reader {
+    const char *name;
+    void (*run)(const char *text, size_t len);
+};
+
+static const struct fuzz_reader readers[] = {
+    {"case_legacy", fuzz_case_legacy},
+    {"case_yaml", fuzz_case_yaml},
+    {"indat", fuzz_indat},
+    {"part", fuzz_part},
+    {"restart", fuzz_restart},
+    {"normals", fuzz_normals},
+    {"wavemaker", fuzz_wavemaker},
+    {"gate", fuzz_gate},
+    {"obstacle", fuzz_obstacle},
+    {"wedge", fuzz_wedge},
+    {"bodies", fuzz_bodies},
+    {"dt", fuzz_dt},
+    {"energy", fuzz_energy},
+    {"matlabin", fuzz_matlabin},
+    {"h5", fuzz_h5},
+};
+
+static const struct fuzz_reader *find_reader(const char *name)
+{
+    for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++)
+        if (!strcmp(readers[i].name, name))
+            return &readers[i];
+    return NULL;
+}
+
+#ifdef FUZZ_READER
+#define FUZZ_STR2(x) #x
+#define FUZZ_STR(x) FUZZ_STR2(x)
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    static const struct fuzz_reader *reader;
+    if (!reader && !(reader = find_reader(FUZZ_STR(FUZZ_READER)))) {
+        fprintf(stderr, "fuzz_readers: no reader named '%s'\n", FUZZ_STR(FUZZ_READER));
+        abort();
+    }
+    /* the bytes as they are, in a buffer of exactly that size: a read past
+     * the end is an ASan error */
+    reader->run((const char *)data, size);
+    return 0;
+}
+
+#else /* the replay tool of the normal build */
+
+static int replay_file(const struct fuzz_reader *reader, const char *path)
+{
+    char *text;
+    size_t len;
+    struct sph_err err;
+    if (sph_read_file(path, &text, &len, &err)) {
+        fprintf(stderr, "fuzz_replay: %s\n", err.msg);
+        return 1;
+    }
+    /* an exact-size copy, as libFuzzer hands its inputs over */
+    char *exact = malloc(len ? len : 1);
+    if (!exact)
+        abort();
+    memcpy(exact, text, len);
+    free(text);
+    reader->run(exact, len);
+    free(exact);
+    return 0;
+}
+
+static int by_name(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 3) {
+        fprintf(stderr, "usage: fuzz_replay READER FILE|DIR...\nreaders:");
+        for (size_t i = 0; i < sizeof readers / sizeof readers[0]; i++)
+            fprintf(stderr, " %s", readers[i].name);
+        fputc('\n', stderr);
+        return 2;
+    }
+    const struct fuzz_reader *reader = find_reader(argv[1]);
+    if (!reader) {
+        fprintf(stderr, "fuzz_replay: no reader named '%s'\n", argv[1]);
+        return 2;
+    }
+    int bad = 0;
+    long runs = 0;
+    for (int a = 2; a < argc; a++) {
+        struct stat st;
+        if (stat(argv[a], &st) != 0) {
+            fprintf(stderr, "fuzz_replay: %s: %s\n", argv[a], strerror(errno));
+            return 2;
+        }
+        if (!S_ISDIR(st.st_mode)) {
+            bad |= replay_file(reader, argv[a]);
+            runs++;
+            continue;
+        }
+        /* a directory: its files, in name order */
+        DIR *d = opendir(argv[a]);
+        if (!d) {
+            fprintf(stderr, "fuzz_replay: %s: %s\n", argv[a], strerror(errno));
+            return 2;
+        }
+        char **names = NULL;
+        size_t n = 0, cap = 0;
+        struct dirent *e;
+        while ((e = readdir(d))) {
+            if (e->d_name[0] == '.')
+                continue;
+            if (n == cap) {
+                cap = cap ? 2 * cap : 16;
+                char **p = realloc(names, cap * sizeof *p);
+                if (!p)
+                    abort();
+                names = p;
+            }
+            size_t k = strlen(argv[a]) + strlen(e->d_name) + 2;
+            if (!(names[n] = malloc(k)))
+                abort();
+            snprintf(names[n++], k, "%s/%s", argv[a], e->d_name);
+        }
+        closedir(d);
+        qsort(names, n, sizeof *names, by_name);
+        for (size_t i = 0; i < n; i++) {
+            bad |= replay_file(reader, names[i]);
+            runs++;
+            free(names[i]);
+        }
+        free(names);
+    }
+    printf("fuzz_replay %s: %ld input(s) read, every contract kept\n", reader->name, runs);
+    return bad;
+}
+#endif

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# make_seeds.sh SPHGEN SPHSOLVE SPHCONVERT CASES TANK OUT: seed inputs for the
+# fuzzers that no committed file provides, made by our own tools at test time
+# (nothing of a run is committed): the files sphgen writes for a few small
+# box cases, a short run of one (PART_nnnn, DT, ENERGY, RESTART, PART.h5),
+# and a PART.h5 of three particles (sphconvert). TANK is
+# tests/data/hydrostatic_tank.txt, made smaller here so that its files are
+# small seeds.
+set -u
+sphgen=$1 sphsolve=$2 sphconvert=$3 cases=$4 tank=$5 out=$6
+rm -rf "$out"
+mkdir -p "$out" || exit 1
+fail=0
+die() { echo "FAIL: $*"; exit 1; }
+
+# a 0.2 m x 0.15 m tank (95 particles), to t = 0.005 s with an output every 0.002 s
+sed -e '17s/^1.0,0.6 /0.2,0.15/' -e '28s/^0.025,0.975/0.025,0.175/' \
+    -e '29s/^-0.0125,0.4 /-0.0125,0.1 /' -e '31s/^1.0,0.1 /0.005,0.002/' "$tank" > "$out/tiny.txt"
+# its variants: repulsive boundaries (NORMALS.init), start option 2 (RESTART)
+sed -e '13s/^2 /1 /' "$out/tiny.txt" > "$out/repulsive.txt"
+sed -e '1s/^0 /2 /' "$out/tiny.txt" > "$out/restart.txt"
+for c in tiny repulsive restart; do
+    "$sphgen" -q -o "$out/$c" "$out/$c.txt" || die "sphgen $c"
+done
+for n in 1 2; do
+    "$sphgen" -q -o "$out/Case$n" "$cases/Case$n/Case$n.txt" || die "sphgen Case$n"
+done
+[ -f "$out/repulsive/NORMALS.init" ] || die "no NORMALS.init for repulsive boundaries"
+[ -f "$out/restart/RESTART" ] || die "no RESTART for start option 2"
+
+mkdir "$out/run" && cp "$out"/tiny/* "$out/run/" || exit 1
+"$sphsolve" -q --output legacy,hdf5 "$out/run" || die "sphsolve"
+for f in PART_0001 PART_0002 DT ENERGY RESTART PART.h5; do
+    [ -s "$out/run/$f" ] || die "the run wrote no $f"
+done
+
+# three particles (a fixed and a moving boundary, a fluid), two snapshots
+mkdir "$out/h5three" || exit 1
+sed -e '26s/.*/           3/' -e '27s/.*/           2/' -e '28s/.*/           1/' \
+    "$out/tiny/INDAT" > "$out/h5three/INDAT"
+head -n 3 "$out/run/PART_0001" > "$out/h5three/PART_0001"
+head -n 3 "$out/run/PART_0002" > "$out/h5three/PART_0002"
+cp "$out/run/DT" "$out/h5three/DT"
+"$sphconvert" -q "$out/h5three" "$out/h5three/PART.h5" || die "sphconvert"
+
+# the seed folders the fuzz tests name
+mkdir -p "$out/h5"
+cp "$out/run/PART.h5" "$out/h5/run.h5"
+cp "$out/h5three/PART.h5" "$out/h5/three.h5"
+echo "seeds in $out: $(find "$out" -type f | wc -l) files"
+exit $fail
