@@ -44,7 +44,12 @@ enum sph_status io_part_read(const char *text, size_t len, const char *name, lon
                              unsigned f32_mask, struct io_part *p, struct sph_err *err)
 {
     memset(p, 0, sizeof *p);
-    size_t cap = expect_n >= 0 ? (size_t)expect_n : 1024;
+    /* a row takes at least 14 bytes ("1 1 1 1 1 1 1\n"): the first
+     * allocation is bounded by the text, whatever count INDAT gives */
+    const size_t most = len / 14 + 1;
+    size_t cap = expect_n >= 0 && (size_t)expect_n < most ? (size_t)expect_n : most;
+    if (cap > 1024 && expect_n < 0)
+        cap = 1024;
     if (cap == 0)
         cap = 1;
     for (int c = 0; c < IO_PART_NCOL; c++) {

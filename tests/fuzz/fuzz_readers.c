@@ -182,6 +182,10 @@ static void fuzz_part(const char *text, size_t len)
     if (checked(io_part_read(text, len, NAME, (long)n + 1, 0, &p, &err), &err) != SPH_EINPUT)
         die("one row more than the file has was accepted", NULL);
     io_part_free(&p);
+    /* a count from a forged INDAT: refused without allocating for it */
+    if (checked(io_part_read(text, len, NAME, 1L << 40, 0, &p, &err), &err) != SPH_EINPUT)
+        die("2^40 rows were accepted", NULL);
+    io_part_free(&p);
 }
 
 static void fuzz_restart(const char *text, size_t len)

@@ -101,3 +101,7 @@ foreach(r IN LISTS SPH_FUZZ_READERS)
   math(EXPR limit "${SPH_FUZZ_SECONDS} + 300")
   set_tests_properties(fuzz_${r} PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT ${limit})
 endforeach()
+
+# what the fuzz tests need, alone: cmake --build DIR --target fuzzers
+list(TRANSFORM SPH_FUZZ_READERS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_targets)
+add_custom_target(fuzzers DEPENDS ${fuzz_targets} sphgen sphsolve sphconvert)
