@@ -2,6 +2,7 @@ add_library(sphformats STATIC
     sph_error.c
     sph_quote.c
     sph_array.c
+    sph_resources.c
     strbuf.c
     ftn_number.c
     ld_reader.c

@@ -28,6 +28,7 @@ add_library(sphgenlib STATIC
     case_yaml_write.c
     gen_particles.c
     gen_derive.c
+    gen_size.c
     gen_container.c
     gen_wall.c
     gen_obstacle.c

@@ -50,6 +50,13 @@ struct gen {
 enum sph_status gen_run(struct gen *g, const struct sph_case *c, struct sph_err *err);
 void gen_free(struct gen *g);
 
+/* Before generating: an estimate of the particle count (gen_size.c), and
+ * the refusal (SPH_EINPUT, with the numbers) of a case whose particles
+ * would not fit the legacy counters, this machine's memory or the free
+ * space of outdir. */
+double gen_estimate_particles(const struct sph_case *c);
+enum sph_status gen_check_size(const struct sph_case *c, const char *outdir, struct sph_err *err);
+
 /* pieces, one file each */
 enum sph_status gen_check_supported(const struct sph_case *c, struct sph_err *err);
 void gen_derive(struct gen *g);

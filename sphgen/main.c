@@ -146,7 +146,13 @@ int main(int argc, char **argv)
 
     struct gen g;
     struct outset set;
-    st = gen_run(&g, &c, &err);
+    st = gen_check_supported(&c, &err);
+    if (!st)
+        st = gen_check_size(&c, outdir, &err);
+    if (!st)
+        st = gen_run(&g, &c, &err);
+    else
+        memset(&g, 0, sizeof g);
     if (!st)
         st = outset_init(&set, outdir, &err);
     if (!st) {

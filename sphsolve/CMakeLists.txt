@@ -7,6 +7,7 @@ set(SPH_OPTIONS_HEADER "" CACHE FILEPATH
 set(SPH_SOLVER_SOURCES
     params.c
     load.c
+    capacity.c
     particles.c
     cells.c
     limits.c

@@ -4,6 +4,7 @@
 #include "parallel.h"
 #include "particles.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -118,10 +119,13 @@ static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
     run->xtrash = R(2.0) * xmax;
     run->ztrash = R(0.0);
     sph_real fx = (xmax - xmin) * k->one_over_2h, fz = (zmax - zmin) * k->one_over_2h;
-    if (!(fx >= 0 && fz >= 0 && fx < 1e8 && fz < 1e8))
+    /* the cell count must fit an int, with room to grow upward */
+    if (!(fx >= 0 && fz >= 0 && ((double)fx + 1) * ((double)fz + 1) < (double)INT_MAX / 2))
         return sph_fail(err, SPH_EINPUT,
-                        "%s/IPART: the particles span %g x %g m, too large a grid for h = %g",
-                        run->dir, (double)(xmax - xmin), (double)(zmax - zmin), (double)k->h);
+                        "%s/IPART: the particles span %g x %g m: with h = %g that is about %.3g "
+                        "cells of side 2h, more than the grid's %d-cell limit",
+                        run->dir, (double)(xmax - xmin), (double)(zmax - zmin), (double)k->h,
+                        ((double)fx + 1) * ((double)fz + 1), INT_MAX / 2);
     c->ncx = (int)fx + 1;
     c->ncz = (int)fz + 1;
     c->xmin = xmin;
@@ -238,7 +242,11 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
 {
     struct sph_cells *c = &run->cells;
     const struct sph_params *k = &run->par;
-    limits_check(run);
+    if (limits_check(run))
+        return sph_fail(err, SPH_EFAIL,
+                        "step %ld, t = %.9g s: a fluid particle is so high that the cell grid "
+                        "would pass %d cells: the run blew up",
+                        run->itime + 1, (double)run->time, INT_MAX / 2);
     enum sph_status st = ensure_cells(c, err);
     if (st)
         return st;

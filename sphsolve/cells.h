@@ -22,7 +22,9 @@ void cells_sort_fluid(struct sph_run *run);
 void cells_free(struct sph_cells *c);
 
 /* check_limits: particles outside the container are parked at
- * (xtrash, ztrash) with flag 0; the grid follows the fluid upward. */
-void limits_check(struct sph_run *run);
+ * (xtrash, ztrash) with flag 0; the grid follows the fluid upward. Returns
+ * -1 when that grid would pass its cell-count limit (a particle flung
+ * absurdly high). */
+int limits_check(struct sph_run *run);
 
 #endif

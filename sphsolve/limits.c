@@ -2,6 +2,8 @@
  * container is removed from the computation (flag 0) and parked at
  * (xtrash, ztrash); the grid has no top and follows the highest fluid
  * particle upward, and shrinks back to its initial height. */
+#include <limits.h>
+
 #include "cells.h"
 
 /* a fluid particle still in the computation, outside the container */
@@ -12,7 +14,7 @@ static inline int particle_left(const struct sph_run *run, size_t i)
                                p->z[i] < run->zmin_container);
 }
 
-void limits_check(struct sph_run *run)
+int limits_check(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
     struct sph_cells *c = &run->cells;
@@ -51,6 +53,9 @@ void limits_check(struct sph_run *run)
     run->removed += ncases;
     sph_real differ = zmax - c->zcontrol;
     if (differ > 0) {
+        /* a particle flung far up (a blow-up) must not overflow the count */
+        if (!((double)differ * k->one_over_2h + c->ncz_ini + 2 < (double)INT_MAX / 2 / c->ncx))
+            return -1;
         int nn = (int)(differ * k->one_over_2h) + 1;
         zmax = c->zcontrol + k->two_h * (sph_real)nn;
         c->ncz = (int)((zmax - c->zmin) * k->one_over_2h) + 1;
@@ -59,4 +64,5 @@ void limits_check(struct sph_run *run)
         c->nct = c->nct_ini;
         c->ncz = c->ncz_ini;
     }
+    return 0;
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "capacity.h"
 #include "cells.h"
 #include "eos/eos.h"
 #include "fileio.h"
@@ -436,6 +437,9 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     if (!st) {
         struct indat_ctx x = {path, lines};
         st = check_indat(&x, &d, err);
+        if (!st)
+            st = capacity_check_memory(run, &d, path, lines[line_of("np")], lines[line_of("h")],
+                                       err);
 #if SPH_SPECIALISED
         if (!st)
             st = check_specialised(&x, &d, err);
@@ -470,6 +474,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         if (found) {
             run->resumed = 1;
             SPH_TRY(load_objects(run, err));
+            SPH_TRY(capacity_check_disk(run, err));
             return cells_setup(run, err);
         }
     }
@@ -500,7 +505,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
             run->ngrab = part = r.ngrab;
         }
     }
-    if ((st = load_particles(run, part, err)) || (st = load_objects(run, err)))
+    if ((st = load_particles(run, part, err)) || (st = load_objects(run, err)) ||
+        (st = capacity_check_disk(run, err)))
         return st;
     return cells_init(run, err);
 }

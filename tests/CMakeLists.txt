@@ -207,9 +207,14 @@ endforeach()
 foreach(c 1 2)
   sph_test(threads_identical_Case${c} LABEL agreement
            COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                   ${SPH_CASES}/Case${c}/Case${c}.txt 0.1)
+                   ${SPH_CASES}/Case${c}/Case${c}.txt 0.1 1 2)
   set_tests_properties(threads_identical_Case${c} PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 endforeach()
+# ten 2-thread runs of Case1 to 0.3 s: the same files every time
+sph_test(threads_repeat_Case1 LABEL long
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case1/Case1.txt 0.3 2 2 2 2 2 2 2 2 2 2)
+set_tests_properties(threads_repeat_Case1 PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 
 # compile-time specialisation gives the same results and refuses other cases
 sph_test(specialised_Case1 LABEL agreement
@@ -263,6 +268,9 @@ endforeach()
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
+sph_test(refuse_too_big LABEL errors
+         COMMAND bash ${SCRIPTS}/refuse_too_big.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case1/Case1.txt)
 # CI cannot pass with a skipped test: the log check, and the strict configure
 sph_test(ci_no_skips LABEL errors
          COMMAND bash ${SCRIPTS}/ci_no_skips_test.sh ${CMAKE_COMMAND} ${CMAKE_CTEST_COMMAND}

@@ -1,22 +1,31 @@
 #!/usr/bin/env bash
-# threads.sh SPHGEN SPHSOLVE CASEFILE TMAX: the PART, DT and ENERGY files of a
-# 1-thread and a 2-thread run are byte-identical.
+# threads.sh SPHGEN SPHSOLVE CASEFILE TMAX THREADS...: one run per THREADS
+# entry (its thread count), each to TMAX; every file the first run wrote
+# (PART_nnnn, EPART, DT, ENERGY, RESTART, RESUME.bin, ...) is byte-identical
+# in every other run. "1 2": the thread count changes nothing; "2 2 2 ...":
+# repeated parallel runs give the same files.
 set -u
 sphgen=$1 sphsolve=$2 input=$3 tmax=$4
+shift 4
+[ $# -ge 2 ] || { echo "usage: threads.sh SPHGEN SPHSOLVE CASEFILE TMAX THREADS THREADS..."; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir "$work/t1" "$work/t2"
-(cd "$work/t1" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
-sed -i "31s/.*/$tmax/" "$work/t1/INDAT"
-cp "$work"/t1/* "$work/t2/"
-"$sphsolve" -q -t 1 "$work/t1" || { echo "FAIL: 1-thread run"; exit 1; }
-"$sphsolve" -q -t 2 "$work/t2" || { echo "FAIL: 2-thread run"; exit 1; }
-fail=0 n=0
-for f in "$work"/t1/PART_* "$work/t1/EPART" "$work/t1/DT" "$work/t1/ENERGY" "$work/t1/RESTART"; do
-    name=$(basename "$f")
-    n=$((n + 1))
-    cmp -s "$f" "$work/t2/$name" || { echo "FAIL: $name differs between 1 and 2 threads"; fail=1; }
+mkdir "$work/gen"
+(cd "$work/gen" && "$sphgen" -q "$input") || { echo "FAIL: sphgen"; exit 1; }
+sed -i "31s/.*/$tmax/" "$work/gen/INDAT"
+fail=0 k=0
+for t in "$@"; do
+    k=$((k + 1))
+    cp -r "$work/gen" "$work/r$k"
+    "$sphsolve" -q -t "$t" "$work/r$k" || { echo "FAIL: run $k ($t threads) exited $?"; exit 1; }
 done
-[ $n -gt 5 ] || { echo "FAIL: only $n files"; fail=1; }
-[ $fail -eq 0 ] && echo "ok: $n files byte-identical between 1 and 2 threads"
+n=$(ls "$work/r1" | grep -c '^PART_')
+[ "$n" -ge 3 ] || { echo "FAIL: only $n PART files"; fail=1; }
+for ((j = 2; j <= k; j++)); do
+    for f in "$work"/r1/*; do
+        name=$(basename "$f")
+        cmp -s "$f" "$work/r$j/$name" || { echo "FAIL: $name of run $j differs from run 1 (threads: $*)"; fail=1; }
+    done
+done
+[ $fail -eq 0 ] && echo "ok: $k runs ($*) threads: all $(ls "$work/r1" | wc -l) files byte-identical ($n PART files)"
 exit $fail
