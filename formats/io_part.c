@@ -1,5 +1,6 @@
 #include "io_part.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,7 +63,7 @@ enum sph_status io_part_read(const char *text, size_t len, const char *name, lon
     size_t pos = 0;
     int line = 0;
     while (pos < len) {
-        line++;
+        line += line < INT_MAX; /* stops at INT_MAX instead of overflowing */
         size_t eol = pos;
         while (eol < len && text[eol] != '\n')
             eol++;
@@ -131,7 +132,7 @@ enum sph_status io_part_read(const char *text, size_t len, const char *name, lon
     if (expect_n >= 0 && p->n != (size_t)expect_n) {
         enum sph_status st = sph_fail(err, SPH_EINPUT,
                                       "%s:%d: expected %ld particle rows, found %zu", name,
-                                      line + 1, expect_n, p->n);
+                                      line + (line < INT_MAX), expect_n, p->n);
         io_part_free(p);
         return st;
     }

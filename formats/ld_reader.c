@@ -1,11 +1,20 @@
 #include "ld_reader.h"
 
+#include <limits.h>
 #include <string.h>
 
 #include "ftn_number.h"
 #include "sph_quote.h"
 
 enum item { ITEM_VALUE, ITEM_NULL, ITEM_EOF };
+
+/* Line numbers stop at INT_MAX (a text of 2^31 lines) instead of
+ * overflowing. */
+static void next_line(struct ld_reader *r)
+{
+    if (r->line < INT_MAX)
+        r->line++;
+}
 
 void ld_init(struct ld_reader *r, const char *name, const char *text, size_t len)
 {
@@ -32,7 +41,7 @@ void ld_end(struct ld_reader *r)
         r->pos++;
     if (r->pos < r->len)
         r->pos++;
-    r->line++;
+    next_line(r);
     r->slash = 0;
     r->rep_left = 0;
 }
@@ -82,7 +91,7 @@ static enum item next_item(struct ld_reader *r, const char **tok, size_t *n, int
             return ITEM_EOF;
         if (r->text[r->pos] == '\n') {
             r->pos++;
-            r->line++;
+            next_line(r);
             continue;
         }
         break;

@@ -17,7 +17,8 @@ add_executable(make_h5_regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_h5_regr
 target_link_libraries(make_h5_regressions PRIVATE HDF5::HDF5)
 set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)
 file(GLOB readers RELATIVE ${regressions} ${regressions}/*)
-list(REMOVE_ITEM readers h5)
+# h5: made at test time (below); hdf5: inputs that crash libhdf5 itself, kept as a record
+list(REMOVE_ITEM readers h5 hdf5)
 foreach(r IN LISTS readers)
   if(IS_DIRECTORY ${regressions}/${r})
     sph_test(fuzz_regress_${r} LABEL errors

@@ -95,7 +95,7 @@ if [ ${#ours[@]} -gt 0 ] || [ "$ran" -eq 0 ] || { [ -z "$foreign" ] && [ $rc -ne
 fi
 [ $nforeign -gt 0 ] && echo "$nforeign failure(s) inside $foreign (not ours), inputs kept in $keep/foreign"
 # the figures: executions, coverage, corpus
-grep -E "^#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss_mb" "$work/log"
+grep -E "^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|stat::peak_rss_mb" "$work/log"
 [ -n "$foreign" ] && grep -E "^#[0-9]+: cov:" "$work/log" | tail -n 1
 echo "corpus: $(ls "$corpus" | wc -l) inputs in $corpus"
 echo ok
