@@ -77,8 +77,9 @@ set(fuzz_dt 4096 "${G}/run/DT" "${L}/runs/*/DT")
 set(fuzz_energy 4096 "${G}/run/ENERGY" "${L}/runs/*/ENERGY")
 set(fuzz_matlabin 1024 "${G}/*/matlabin" "${L}/gen/*/matlabin")
 set(fuzz_h5 32768 "${G}/h5")
-# failures inside these libraries do not count (run_fuzz.sh --foreign)
-set(fuzz_h5_foreign libhdf5)
+# failures inside these libraries do not count (run_fuzz.sh --foreign):
+# libhdf5 and the compression libraries it calls
+set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
 set(SPH_FUZZ_READERS case_legacy case_yaml indat part restart normals wavemaker gate obstacle
     wedge bodies dt energy matlabin h5)

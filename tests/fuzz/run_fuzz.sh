@@ -78,8 +78,8 @@ for a in "$work"/artifacts/*; do
         *) ours+=("$a") ;;
     esac
 done
-# fork mode exits 77 when it went on past a failure
-ran=$(grep -c "stat::number_of_executed_units\|INFO: exiting: \(0\|77\) " "$work/log")
+# fork mode exits with the code of the last failure it went on past
+ran=$(grep -c "stat::number_of_executed_units\|^INFO: exiting: [0-9]* time:" "$work/log")
 if [ ${#ours[@]} -gt 0 ] || [ "$ran" -eq 0 ] || { [ -z "$foreign" ] && [ $rc -ne 0 ]; }; then
     echo "FAIL: $name exited $rc"
     tail -n 60 "$work/log"
