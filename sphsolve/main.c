@@ -1,9 +1,12 @@
 /* sphsolve: runs a case directory written by sphgen (or by the legacy
  * SPHYSICSgen_2D) and writes the legacy output files into it. */
+#include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include "load.h"
@@ -124,6 +127,17 @@ int main(int argc, char **argv)
             }
         }
     }
+    /* one run per directory: a second sphsolve (a job submitted twice)
+     * would interleave its files with the first's */
+    int lock = -1;
+    if (!check) {
+        lock = open(dir, O_RDONLY | O_DIRECTORY);
+        if (lock >= 0 && flock(lock, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
+            fprintf(stderr, "sphsolve: %s: another sphsolve is running in this directory\n", dir);
+            close(lock);
+            return 1;
+        }
+    }
     static struct sph_run run;
     run.log = stdout;
     run.quiet = quiet;
@@ -179,5 +193,7 @@ int main(int argc, char **argv)
     }
     output_close(&run);
     run_free(&run);
+    if (lock >= 0)
+        close(lock);
     return st;
 }

@@ -5,7 +5,8 @@
 # `sphsolve --resume`, finishes with the files of an uninterrupted run, byte
 # for byte: every PART file, DT, ENERGY, EPART, RESTART, PART.xmf, and the
 # datasets and attributes of PART.h5 (h5diff). After each kill every output
-# file is complete or absent.
+# file is complete or absent, and a second sphsolve in the directory is
+# refused while the first runs.
 set -u
 sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4 tmax=$5
 command -v h5diff > /dev/null || { echo "SKIP: h5diff not installed (Debian: hdf5-tools)"; exit 77; }
@@ -55,6 +56,11 @@ check_after_kill "kill 1 (computing)"
 SPH_TEST_PAUSE_WRITE=PART_0008 "$sphsolve" -q --resume "$work/run" & pids+=($!)
 wait_for "$work/run/PART_0008.paused"
 ls -a "$work/run" | grep -q '^\.PART_0008\.tmp' || { echo "FAIL: kill 2: no temporary of PART_0008"; fail=1; }
+# (meanwhile a second sphsolve in the same directory is refused)
+"$sphsolve" -q --resume "$work/run" 2> "$work/err2"
+rc=$?
+[ $rc -eq 1 ] && grep -q "another sphsolve is running in this directory" "$work/err2" ||
+    { echo "FAIL: a second sphsolve in the directory: exit $rc, $(cat "$work/err2")"; fail=1; }
 kill_now "${pids[-1]}"
 rm "$work/run/PART_0008.paused"
 [ -e "$work/run/PART_0008" ] && { echo "FAIL: kill 2: PART_0008 exists after a kill inside its write"; fail=1; }
