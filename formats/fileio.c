@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 char *sph_path_join(const char *dir, const char *name)
@@ -168,17 +169,18 @@ enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct s
 
 /* Test hook: with SPH_TEST_PAUSE_WRITE=NAME, a stream write to a file named
  * NAME stops once half-way (after its first piece), leaves the file
- * NAME.paused beside it and sleeps, so that a test can kill the process
- * inside an output write (tests/scripts/resume_kill.sh). */
+ * NAME.paused beside it and waits until that file is removed, so that a
+ * test can kill the process inside an output write, or fill the disk under
+ * it (tests/scripts/resume_kill.sh, output_faults.sh). */
 static void test_pause(struct sph_stream *s)
 {
     const char *want = getenv("SPH_TEST_PAUSE_WRITE");
-    if (!want || !*want || s->paused)
+    s->paused = 1; /* one look per file */
+    if (!want || !*want)
         return;
     const char *slash = strrchr(s->path, '/'), *base = slash ? slash + 1 : s->path;
     if (strcmp(base, want))
         return;
-    s->paused = 1;
     char *mark = malloc(strlen(s->path) + 8);
     if (!mark)
         return;
@@ -186,17 +188,22 @@ static void test_pause(struct sph_stream *s)
     int fd = open(mark, O_WRONLY | O_CREAT | O_TRUNC, 0666);
     if (fd >= 0)
         close(fd);
+    const struct timespec tick = {0, 20 * 1000 * 1000};
+    while (access(mark, F_OK) == 0)
+        nanosleep(&tick, NULL);
     free(mark);
-    for (;;)
-        pause();
 }
 
 enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,
                                  struct sph_err *err)
 {
-    enum sph_status st = write_all(s->fd, s->path, data, len, err);
-    if (!st)
+    /* (the test hook stops in the middle of the first piece) */
+    size_t half = s->paused ? 0 : len / 2;
+    enum sph_status st = write_all(s->fd, s->path, data, half, err);
+    if (!st && half)
         test_pause(s);
+    if (!st)
+        st = write_all(s->fd, s->path, data + half, len - half, err);
     return st;
 }
 

@@ -24,7 +24,7 @@ enum sph_status sph_write_file_atomic(const char *path, const char *data, size_t
 struct sph_stream {
     int fd;
     char *path, *tmp;
-    int paused; /* the test hook (fileio.c) has fired */
+    int paused; /* the test hook (fileio.c) has had its look */
 };
 enum sph_status sph_stream_open(struct sph_stream *s, const char *path, struct sph_err *err);
 enum sph_status sph_stream_write(struct sph_stream *s, const char *data, size_t len,

@@ -33,41 +33,48 @@ same_as_ref() { # DIR LABEL
 }
 
 if [ "${1:-}" = --disk ]; then
-    # inside the mount namespace: SIZE ... ; $work, $ref come from the caller
+    # inside the mount namespace: LEFT_KB ...; $work, $ref come from the caller.
+    # The run is paused inside the write of PART_0002 (the test hook), the
+    # disk is filled up to LEFT_KB kB, and the run goes on into it.
     shift
     sphgen=$1 sphsolve=$2 sphcompare=$3 work=$4 ref=$5
     shift 5
     disk=$work/disk
     mkdir -p "$disk"
-    for size in "$@"; do
-        mount -t tmpfs -o "size=$size" tmpfs "$disk" || { echo "FAIL: mount tmpfs"; exit 1; }
-        cp -r "$work/gen" "$disk/run"
-        "$sphsolve" -q --output legacy,hdf5 "$disk/run" 2> "$work/err"
+    mount -t tmpfs -o size=64m tmpfs "$disk" || { echo "FAIL: mount tmpfs"; exit 1; }
+    for left in "$@"; do
+        rm -rf "$disk/run" && cp -r "$work/gen" "$disk/run"
+        SPH_TEST_PAUSE_WRITE=PART_0002 "$sphsolve" -q --output legacy,hdf5 "$disk/run" 2> "$work/err" &
+        pid=$!
+        for ((k = 0; k < 2400; k++)); do
+            [ -e "$disk/run/PART_0002.paused" ] && break
+            sleep 0.05
+        done
+        avail=$(df --output=avail -k "$disk" | tail -n 1)
+        fallocate -l $(((avail - left) * 1024)) "$disk/filler" || { echo "FAIL: fallocate"; fail=1; }
+        rm -f "$disk/run/PART_0002.paused"
+        wait $pid
         rc=$?
         if [ $rc -ne 1 ]; then
-            echo "FAIL: full disk ($size): exit $rc, want 1"; fail=1
+            echo "FAIL: full disk ($left kB left): exit $rc, want 1: $(cat "$work/err")"; fail=1
         else
-            after_failure "$disk/run" "full disk ($size)" "$work/err" \
+            after_failure "$disk/run" "full disk ($left kB left)" "$work/err" \
                 "$disk/run/[A-Za-z_0-9.]+: .*(No space left on device|no room for snapshot)"
-            echo "full disk ($size): $(head -n 1 "$work/err")"
+            echo "full disk ($left kB left): $(head -n 1 "$work/err")"
         fi
-        mount -o remount,size=256m "$disk"
-        # (the options again: a run that failed before its first snapshot starts afresh)
-        "$sphsolve" -q --resume --output legacy,hdf5 "$disk/run" ||
-            { echo "FAIL: full disk ($size): the resume exited $?"; fail=1; }
-        same_as_ref "$disk/run" "full disk ($size), resumed"
-        # a read-only file system: nothing can be written, nothing is
-        rm -rf "$disk/run" && cp -r "$work/gen" "$disk/run"
-        if [ "$size" = "$1" ]; then
-            mount -o remount,ro "$disk"
-            "$sphsolve" -q "$disk/run" 2> "$work/err"
-            rc=$?
-            [ $rc -eq 1 ] || { echo "FAIL: read-only: exit $rc, want 1"; fail=1; }
-            grep -q "$disk/run/DT: cannot open: Read-only file system" "$work/err" ||
-                { echo "FAIL: read-only: $(cat "$work/err")"; fail=1; }
-        fi
-        umount "$disk"
+        rm "$disk/filler"
+        "$sphsolve" -q --resume "$disk/run" || { echo "FAIL: full disk ($left kB left): the resume exited $?"; fail=1; }
+        same_as_ref "$disk/run" "full disk ($left kB left), resumed"
     done
+    # a read-only file system: nothing can be written, nothing is
+    rm -rf "$disk/run" && cp -r "$work/gen" "$disk/run"
+    mount -o remount,ro "$disk"
+    "$sphsolve" -q "$disk/run" 2> "$work/err"
+    rc=$?
+    [ $rc -eq 1 ] || { echo "FAIL: read-only: exit $rc, want 1"; fail=1; }
+    grep -q "$disk/run/DT: cannot open: Read-only file system" "$work/err" ||
+        { echo "FAIL: read-only: $(cat "$work/err")"; fail=1; }
+    umount "$disk"
     exit $fail
 fi
 
@@ -95,6 +102,27 @@ for kb in 300 700 1000 1300; do
     same_as_ref "$work/run" "ulimit -f $kb, resumed"
 done
 
+# a line of DT that reaches the file-size limit is cut back off: a legacy
+# restart appends to a DT grown (here: padded) to 30 bytes below the limit
+rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
+sed -i "31s/.*/0.05/" "$work/run/INDAT"
+"$sphsolve" -q "$work/run" || { echo "FAIL: the run before the restart exited $?"; fail=1; }
+sed -i -e "31s/.*/0.1/" -e "37s/.*/           1/" "$work/run/INDAT"
+limit=1000
+while [ $(($(stat -c %s "$work/run/DT") + 100)) -lt $((limit * 1024 - 30)) ]; do
+    echo "   0.00000000       0.00000000       0.00000000       0.00000000    " >> "$work/run/DT"
+done
+head -c $((limit * 1024 - 30 - $(stat -c %s "$work/run/DT") - 1)) /dev/zero | tr '\0' ' ' >> "$work/run/DT"
+echo >> "$work/run/DT"
+before=$(stat -c %s "$work/run/DT")
+(ulimit -f $limit; exec "$sphsolve" -q "$work/run") 2> "$work/err"
+rc=$?
+[ $rc -eq 1 ] || { echo "FAIL: DT at the limit: exit $rc, want 1"; fail=1; }
+grep -q "$work/run/DT: write error: File too large" "$work/err" || { echo "FAIL: DT at the limit: $(cat "$work/err")"; fail=1; }
+[ "$(stat -c %s "$work/run/DT")" -eq "$before" ] ||
+    { echo "FAIL: DT at the limit: $before bytes before, $(stat -c %s "$work/run/DT") after"; fail=1; }
+echo "DT at the limit: $(head -n 1 "$work/err"); DT kept its $before bytes"
+
 # a directory this user may not write to (as root: run as nobody)
 rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
 chmod 555 "$work/run"
@@ -118,6 +146,6 @@ if ! "${ns[@]}" true 2> /dev/null; then
     exit 77
 fi
 "${ns[@]}" bash "$here/output_faults.sh" --disk "$sphgen" "$sphsolve" "$sphcompare" "$work" "$ref" \
-    1500k 1900k 2300k 2700k 3100k || fail=1
+    0 400 1000 1600 || fail=1
 [ $fail -eq 0 ] && echo "ok: file-size limit, full disk, read-only and unwritable directories"
 exit $fail
