@@ -21,7 +21,7 @@ static size_t type_size(int type)
 
 /* CRC-32 (IEEE 802.3, reflected 0xEDB88320), bitwise: the snapshot is
  * written once per output, so speed does not matter here. */
-static uint32_t crc32_update(uint32_t crc, const void *data, size_t n)
+uint32_t io_resume_crc32(uint32_t crc, const void *data, size_t n)
 {
     const unsigned char *p = data;
     crc = ~crc;
@@ -103,7 +103,7 @@ enum sph_status io_resume_parse(const char *text, size_t len, const char *path,
         }
         size_t body = (size_t)s.count * es, padded = body + pad8(body);
         s.data = h + SECTION_HEADER;
-        uint32_t crc = crc32_update(0, h, SECTION_HEADER + padded);
+        uint32_t crc = io_resume_crc32(0, h, SECTION_HEADER + padded);
         if (crc != get_u32(h + SECTION_HEADER + padded) ||
             get_u32(h + SECTION_HEADER + padded + 4) != 0) {
             io_resume_free(r);
@@ -195,10 +195,10 @@ enum sph_status io_resume_put(struct io_resume_writer *w, const char *name, int 
     memcpy(h + IO_RESUME_NAME_MAX + 8, &count, sizeof count);
     const size_t body = (size_t)count * es;
     static const unsigned char zeros[8] = {0};
-    uint32_t crc = crc32_update(0, h, sizeof h);
+    uint32_t crc = io_resume_crc32(0, h, sizeof h);
     if (body)
-        crc = crc32_update(crc, data, body);
-    crc = crc32_update(crc, zeros, pad8(body));
+        crc = io_resume_crc32(crc, data, body);
+    crc = io_resume_crc32(crc, zeros, pad8(body));
     unsigned char tail[TRAILER] = {0};
     memcpy(tail, &crc, sizeof crc);
     enum sph_status st = sph_stream_write(&w->out, (const char *)h, sizeof h, err);

@@ -68,4 +68,7 @@ enum sph_status io_resume_put(struct io_resume_writer *w, const char *name, int 
 enum sph_status io_resume_commit(struct io_resume_writer *w, struct sph_err *err);
 void io_resume_abort(struct io_resume_writer *w);
 
+/* The sections' checksum, continued from crc (start with 0). */
+uint32_t io_resume_crc32(uint32_t crc, const void *data, size_t n);
+
 #endif

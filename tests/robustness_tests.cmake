@@ -12,7 +12,7 @@ sph_test(gen_binary_input LABEL errors
 # under ASan + UBSan in CI's sanitizer build. tests/fuzz/fuzz_tests.cmake
 # (-DSPH_FUZZ=ON) has the fuzzers themselves.
 add_executable(fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_readers.c)
-target_link_libraries(fuzz_replay PRIVATE sphgenlib sphformats_h5 m)
+target_link_libraries(fuzz_replay PRIVATE sphgenlib sphsolver m)
 add_executable(make_h5_regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_h5_regressions.c)
 target_link_libraries(make_h5_regressions PRIVATE HDF5::HDF5)
 set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions)

@@ -38,7 +38,11 @@
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
+#include "io_resume.h"
 #include "io_xdmf.h"
+#include "particles.h"
+#include "resume.h"
+#include "run.h"
 #include "sph_quote.h"
 #include "strbuf.h"
 
@@ -362,6 +366,118 @@ static void fuzz_h5_reader(struct io_h5_reader *r)
     sb_free(&sb);
 }
 
+/* ---- RESUME.bin: the container, then the solver's reader (resume.c) of a
+ * directory holding the input, for a case whose INDAT text and sizes are
+ * the snapshot's own (so that the input gets past those checks) */
+
+static char resume_dir[4096];
+
+static void resume_remove(void)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/" RESUME_FILE, resume_dir);
+    unlink(path);
+    rmdir(resume_dir);
+}
+
+/* The input with every section checksum made right (the layout in
+ * io_resume.h), so that mutations reach the solver's reader and not only
+ * the container's checks. */
+static char *resealed(const char *text, size_t len)
+{
+    unsigned char *d = malloc(len ? len : 1);
+    if (!d)
+        abort();
+    memcpy(d, text, len);
+    size_t off = 16;
+    while (len >= off && len - off >= IO_RESUME_NAME_MAX + 24) {
+        uint32_t type;
+        uint64_t count;
+        memcpy(&type, d + off + IO_RESUME_NAME_MAX, sizeof type);
+        memcpy(&count, d + off + IO_RESUME_NAME_MAX + 8, sizeof count);
+        static const unsigned sizes[] = {0, 4, 8, 4, 8, 1};
+        if (type > IO_RESUME_BYTES || (sizes[type] && count > len / sizes[type]))
+            break;
+        size_t body = (size_t)count * sizes[type], padded = body + (8 - body % 8) % 8;
+        size_t head = IO_RESUME_NAME_MAX + 16;
+        if (len - off - head < padded + 8)
+            break;
+        uint32_t crc = io_resume_crc32(0, d + off, head + padded);
+        memcpy(d + off + head + padded, &crc, sizeof crc);
+        off += head + padded + 8;
+    }
+    return (char *)d;
+}
+
+static void fuzz_resume(const char *raw, size_t len)
+{
+    struct io_resume r;
+    struct sph_err err;
+    /* as it is: the container's checks */
+    if (!checked(io_resume_parse(raw, len, NAME, &r, &err), &err))
+        io_resume_free(&r);
+    char *text = resealed(raw, len);
+    if (checked(io_resume_parse(text, len, NAME, &r, &err), &err)) {
+        free(text);
+        return;
+    }
+    int sizes[3];
+    enum sph_status st = checked(io_resume_get(&r, "sizes", IO_RESUME_I32, 3, sizes, &err), &err);
+    const struct io_resume_section *indat = NULL;
+    for (size_t k = 0; k < r.n; k++)
+        if (!strcmp(r.s[k].name, "indat") && r.s[k].type == IO_RESUME_BYTES)
+            indat = &r.s[k];
+    /* (np comes from an INDAT that passed the memory check: a few here) */
+    int sound = !st && indat && sizes[0] >= 1 && sizes[0] <= 100000 && sizes[1] >= 0 &&
+                sizes[1] <= sizes[0] && sizes[2] >= 0 && sizes[2] <= sizes[1];
+    static struct sph_run run;
+    memset(&run, 0, sizeof run);
+    if (sound) {
+        run.par.np = sizes[0];
+        run.par.nb = sizes[1];
+        run.par.nbf = sizes[2];
+        run.indat_len = (size_t)indat->count;
+        run.indat_text = malloc(run.indat_len ? run.indat_len : 1);
+        if (!run.indat_text)
+            abort();
+        memcpy(run.indat_text, indat->data, run.indat_len);
+    }
+    io_resume_free(&r);
+    if (!sound) {
+        free(text);
+        return;
+    }
+    if (!resume_dir[0]) {
+        const char *tmp = getenv("TMPDIR");
+        snprintf(resume_dir, sizeof resume_dir, "%s/" NAME "-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+        if (!mkdtemp(resume_dir)) {
+            perror(resume_dir);
+            abort();
+        }
+        atexit(resume_remove);
+    }
+    char path[4200];
+    snprintf(path, sizeof path, "%s/" RESUME_FILE, resume_dir);
+    FILE *fp = fopen(path, "wb");
+    if (!fp || fwrite(text, 1, len, fp) != len || fclose(fp) != 0) {
+        perror(path);
+        abort();
+    }
+    snprintf(run.dir, sizeof run.dir, "%s", resume_dir);
+    int found = 0;
+    if (!checked(resume_read(&run, &found, &err), &err)) {
+        if (!found)
+            die("a snapshot that is there was not found", NULL);
+        /* the storage order and its inverse agree */
+        for (size_t k = 0; k < run.p.n; k++)
+            if (run.p.slot[run.p.id[k]] != (int)k)
+                die("slot and id disagree", NULL);
+    }
+    particles_free(&run.p);
+    free(run.indat_text);
+    free(text);
+}
+
 /* ---- the table: adding a reader is a row here and its name in
  * tests/fuzz/fuzz_tests.cmake */
 
@@ -386,6 +502,7 @@ static const struct fuzz_reader readers[] = {
     {"energy", fuzz_energy},
     {"matlabin", fuzz_matlabin},
     {"h5", fuzz_h5},
+    {"resume", fuzz_resume},
 };
 
 static const struct fuzz_reader *find_reader(const char *name)

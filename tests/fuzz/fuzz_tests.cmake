@@ -40,9 +40,12 @@ find_path(SPH_FUZZ_YAML_INCLUDE yaml.h HINTS ${YAML_INCLUDE_DIRS})
 if(NOT SPH_FUZZ_YAML_LIB OR NOT SPH_FUZZ_YAML_INCLUDE)
   message(FATAL_ERROR "SPH_FUZZ=ON: libyaml not found for the fuzzing build")
 endif()
+# and the solver's reader of its resume snapshot, with what it calls
+list(APPEND fuzz_sources ${PROJECT_SOURCE_DIR}/sphsolve/resume.c
+     ${PROJECT_SOURCE_DIR}/sphsolve/particles.c)
 add_library(sphfuzz STATIC ${fuzz_sources})
 target_include_directories(sphfuzz PUBLIC ${PROJECT_SOURCE_DIR}/formats ${PROJECT_SOURCE_DIR}/sphgen
-                           PRIVATE ${SPH_FUZZ_YAML_INCLUDE})
+                           ${PROJECT_SOURCE_DIR}/sphsolve PRIVATE ${SPH_FUZZ_YAML_INCLUDE})
 target_compile_options(sphfuzz PUBLIC ${fuzz_flags})
 target_link_options(sphfuzz INTERFACE -fsanitize=address,undefined)
 target_link_libraries(sphfuzz PUBLIC sphversion HDF5::HDF5 ${SPH_FUZZ_YAML_LIB} m)
@@ -77,12 +80,13 @@ set(fuzz_dt 4096 "${G}/run/DT" "${L}/runs/*/DT")
 set(fuzz_energy 4096 "${G}/run/ENERGY" "${L}/runs/*/ENERGY")
 set(fuzz_matlabin 1024 "${G}/*/matlabin" "${L}/gen/*/matlabin")
 set(fuzz_h5 32768 "${G}/h5")
+set(fuzz_resume 65536 "${G}/run/RESUME.bin")
 # failures inside these libraries do not count (run_fuzz.sh --foreign):
 # libhdf5 and the compression libraries it calls
 set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
 set(SPH_FUZZ_READERS case_legacy case_yaml indat part restart normals wavemaker gate obstacle
-    wedge bodies dt energy matlabin h5)
+    wedge bodies dt energy matlabin h5 resume)
 foreach(r IN LISTS SPH_FUZZ_READERS)
   add_executable(fuzz_${r} ${FZ}/fuzz_readers.c)
   target_compile_definitions(fuzz_${r} PRIVATE FUZZ_READER=${r})

@@ -30,7 +30,7 @@ done
 
 mkdir "$out/run" && cp "$out"/tiny/* "$out/run/" || exit 1
 "$sphsolve" -q --output legacy,hdf5 "$out/run" || die "sphsolve"
-for f in PART_0001 PART_0002 DT ENERGY RESTART PART.h5; do
+for f in PART_0001 PART_0002 DT ENERGY RESTART PART.h5 RESUME.bin; do
     [ -s "$out/run/$f" ] || die "the run wrote no $f"
 done
 
