@@ -1,5 +1,6 @@
 # Test suite. Labels: unit, format, gen, errors, agreement, octave, reliability,
-# long (whole runs, minutes each).
+# long (whole runs and repeats: minutes each under the sanitizers, whose pass
+# in .ci/run leaves them out).
 # Tests that need the legacy reference (../shared/legacy, or $SPH_LEGACY_DIR)
 # report themselves skipped, with the reason, when it is absent.
 
@@ -266,6 +267,8 @@ foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolv
            COMMAND bash ${SCRIPTS}/resume_kill.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:${solver}>
                    $<TARGET_FILE:sphcompare> ${SPH_CASES}/${case}/${case}.txt ${tmax})
 endforeach()
+# the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
+set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 PROPERTIES LABELS "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
