@@ -7,7 +7,10 @@
 # thrown away. What a failing run found is kept in
 # $SPH_FUZZ_ARTIFACTS (default: ./fuzz-artifacts) and its bytes are shown.
 # Extra libFuzzer options: $SPH_FUZZ_FLAGS. For a campaign: $SPH_FUZZ_CORPUS
-# keeps the corpus in that folder (created), $SPH_FUZZ_LOG keeps the log.
+# keeps the corpus in that folder (created), $SPH_FUZZ_LOG keeps the log,
+# and $SPH_FUZZ_CPU_SECONDS stops the fuzzer (gracefully, SIGUSR1) once it
+# and its children have used that much CPU time: on a shared machine a fixed
+# wall time gives no fixed amount of fuzzing (SECONDS is then a limit).
 # --foreign REGEX: failures inside a library that matches (libhdf5, which is
 # not ours and fails on many malformed files) do not count: the fuzzer runs
 # in fork mode, going on after each failure, and triage.sh sorts what it
@@ -59,7 +62,22 @@ export UBSAN_OPTIONS="print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 # shellcheck disable=SC2086
 "$fuzzer" "${opts[@]}" -max_total_time="$secs" -max_len="$maxlen" -timeout=10 \
     -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$work/artifacts/" \
-    ${SPH_FUZZ_FLAGS:-} "$corpus" > "$work/log" 2>&1
+    ${SPH_FUZZ_FLAGS:-} "$corpus" > "$work/log" 2>&1 &
+pid=$!
+if [ -n "${SPH_FUZZ_CPU_SECONDS:-}" ]; then
+    tck=$(getconf CLK_TCK)
+    while kill -0 $pid 2> /dev/null; do
+        # utime, stime, and those of the children waited for (fork mode)
+        cpu=$(awk -v t="$tck" '{print int(($14 + $15 + $16 + $17) / t)}' /proc/$pid/stat 2> /dev/null)
+        if [ "${cpu:-0}" -ge "$SPH_FUZZ_CPU_SECONDS" ]; then
+            echo "$name: $cpu CPU seconds used: stopping"
+            kill -USR1 $pid
+            break
+        fi
+        sleep 5
+    done
+fi
+wait $pid
 rc=$?
 [ -n "${SPH_FUZZ_LOG:-}" ] && cp "$work/log" "$SPH_FUZZ_LOG"
 
