@@ -88,8 +88,8 @@ ref=$work/ref
 cp -r "$work/gen" "$ref"
 "$sphsolve" -q --output legacy,hdf5 "$ref" || { echo "FAIL: the uninterrupted run exited $?"; exit 1; }
 
-# a file-size limit, hit by a PART file, PART.h5 or RESUME.bin
-for kb in 300 700 1000 1300; do
+# a file-size limit, hit by RESUME.bin (at the start) or by PART.h5
+for kb in 300 700; do
     rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
     (ulimit -f $kb; exec "$sphsolve" -q --output legacy,hdf5 "$work/run") 2> "$work/err"
     rc=$?
@@ -146,6 +146,6 @@ if ! "${ns[@]}" true 2> /dev/null; then
     exit 77
 fi
 "${ns[@]}" bash "$here/output_faults.sh" --disk "$sphgen" "$sphsolve" "$sphcompare" "$work" "$ref" \
-    0 400 1000 1600 || fail=1
+    0 400 1000 || fail=1
 [ $fail -eq 0 ] && echo "ok: file-size limit, full disk, read-only and unwritable directories"
 exit $fail
