@@ -21,6 +21,8 @@ add_library(sphformats STATIC
     io_wavemaker.c
     io_bodies.c
     io_wedge.c
+    io_ini_pos_vel.c
+    io_paddle_motion.c
 )
 target_include_directories(sphformats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphformats PUBLIC m)

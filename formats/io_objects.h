@@ -57,6 +57,12 @@ struct sph_wavemaker_file {
     struct sph_wave_component *freq;
 };
 void io_wavemaker_write(struct strbuf *sb, const struct sph_wavemaker_file *w);
+/* one paddle's block, without the flag line (the legacy's fort.66) */
+void io_wavemaker_write_block(struct strbuf *sb, const struct sph_wavemaker_file *w);
+/* "wavemakers", sphysics-c's own record of every paddle (the legacy's
+ * wavemaker file holds only the first): the number of paddles, then each
+ * paddle's block as in wavemaker, in input order */
+void io_wavemakers_write(struct strbuf *sb, const struct sph_wavemaker_file *w, size_t n);
 enum sph_status io_wavemaker_read(const char *text, size_t len, const char *name,
                                   struct sph_wavemaker_file *w, struct sph_err *err);
 void io_wavemaker_free(struct sph_wavemaker_file *w);

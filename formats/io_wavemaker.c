@@ -8,8 +8,19 @@
 void io_wavemaker_write(struct strbuf *sb, const struct sph_wavemaker_file *w)
 {
     ftn_li_line(sb, w->flag);
-    if (!w->present)
-        return;
+    if (w->present)
+        io_wavemaker_write_block(sb, w);
+}
+
+void io_wavemakers_write(struct strbuf *sb, const struct sph_wavemaker_file *w, size_t n)
+{
+    ftn_li_line(sb, (long)n);
+    for (size_t i = 0; i < n; i++)
+        io_wavemaker_write_block(sb, &w[i]);
+}
+
+void io_wavemaker_write_block(struct strbuf *sb, const struct sph_wavemaker_file *w)
+{
     ftn_li_line(sb, w->type);
     ftn_li_line(sb, w->first);
     ftn_li_line(sb, w->last);

@@ -24,6 +24,7 @@ add_library(sphgenlib STATIC
     case_check.c
     case_legacy.c
     case_print.c
+    case_load.c
     case_yaml.c
     case_yaml_write.c
     gen_particles.c
@@ -33,6 +34,9 @@ add_library(sphgenlib STATIC
     gen_wall.c
     gen_obstacle.c
     gen_gate.c
+    gen_wavemaker.c
+    gen_wedge.c
+    gen_body.c
     gen_fill.c
     gen_normals.c
     gen_run.c

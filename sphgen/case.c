@@ -20,6 +20,7 @@ void case_free(struct sph_case *c)
     free(c->bodies.v);
     free(c->fills.v);
     free(c->set_particles.v);
+    io_ini_pos_vel_free(&c->external);
     memset(c, 0, sizeof *c);
 }
 

@@ -10,7 +10,9 @@
 #define SPH_CASE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
+#include "io_ini_pos_vel.h"
 #include "sph_array.h"
 
 enum case_geometry { GEOM_BOX = 1, GEOM_BEACH = 2, GEOM_EXTERNAL = 3 };
@@ -48,6 +50,7 @@ struct case_wavemaker {
     float swl;         /* still-water level at the paddle (types 2, 3) */
     float flap_length; /* depth of the hinge below the bed (type 2) */
     char file_name[41]; /* motion file (type 3) */
+    float x_start_file; /* type 3: the x of the motion file's first record (case_load.c) */
     double zmin, zmax;
     float t_start;
     int nfreq;
@@ -159,6 +162,11 @@ struct sph_case {
     int has_wedge;
     struct case_wedge wedge;
 
+    /* geometry 3: the particles of INI_POS_VEL and where it was found
+     * (case_load.c) */
+    struct sph_ini_pos_vel external;
+    char external_path[4096];
+
     /* initial fluid */
     int initial;             /* box: enum case_initial */
     int correct_pressure;    /* hydrostatic pressure on the boundaries */
@@ -194,6 +202,14 @@ struct sph_case {
 
 void case_init(struct sph_case *c);
 void case_free(struct sph_case *c);
+
+/* The files a case refers to without naming a path: INI_POS_VEL (external
+ * geometry) and the motion files of type-3 paddles. Each is looked up in
+ * the current directory, then beside the case file (case_path; NULL for
+ * standard input); notes (may be NULL) says which was used. A missing or
+ * malformed file is SPH_EINPUT naming the case line and the file. */
+enum sph_status case_load_files(struct sph_case *c, const char *case_path, FILE *notes,
+                                struct sph_err *err);
 
 /* Appends a zeroed element to a CASE_ARRAY; returns it, or NULL when out
  * of memory (the array is then unchanged). */

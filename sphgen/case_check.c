@@ -11,6 +11,13 @@ const char *case_check_positive(double v)
     return isfinite(v) && v > 0 ? NULL : "a number > 0";
 }
 
+const char *case_check_antifer_top(float bottom, float top)
+{
+    /* top = 0 is a triangle; a top wider than the bottom turns the flanks
+     * inside out */
+    return isfinite(top) && top >= 0 && top <= bottom ? NULL : "a width from 0 to the bottom width";
+}
+
 const char *case_check_restart(int v)
 {
     return v >= 0 && v <= 3 ? NULL

@@ -24,6 +24,7 @@ struct case_text {
 
 const char *case_check_finite(double v);
 const char *case_check_positive(double v);
+const char *case_check_antifer_top(float bottom, float top);
 
 /* options */
 const char *case_check_restart(int v);

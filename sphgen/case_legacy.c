@@ -286,16 +286,25 @@ static enum sph_status read_body(struct rd *x)
     TRY(rd_int(x, "floating body type", &b->type));
     b->line = x->line;
     TRY(chk_int(x, "floating body type", case_check_body_type(b->type), b->type));
+    /* a body of no size or density leaves no usable case (the legacy
+     * generates it) */
     if (b->type == BODY_SQUARE) {
         TRY(rd_2f32(x, "body width", &b->xdim, "body height", &b->zdim));
+        TRY(positive(x, "body width", b->xdim));
+        TRY(positive(x, "body height", b->zdim));
     } else {
         begin(x);
         TRY(ld_f32(&x->r, "antifer bottom width", &b->antifer_bottom, x->err));
         TRY(ld_f32(&x->r, "antifer top width", &b->antifer_top, x->err));
         TRY(ld_f32(&x->r, "antifer height", &b->antifer_height, x->err));
         end(x);
+        TRY(positive(x, "antifer bottom width", b->antifer_bottom));
+        TRY(chk_real(x, "antifer top width", case_check_antifer_top(b->antifer_bottom, b->antifer_top),
+                     b->antifer_top));
+        TRY(positive(x, "antifer height", b->antifer_height));
     }
     TRY(rd_f32(x, "body specific weight", &b->specific_weight));
+    TRY(positive(x, "body specific weight", b->specific_weight));
     TRY(rd_2f32(x, "body bottom-left x", &b->x_bottom_left, "body bottom-left z",
                 &b->z_bottom_left));
     TRY(rd_2f32(x, "centre-of-gravity shift x", &b->x_cog_shift, "centre-of-gravity shift z",

@@ -1266,16 +1266,22 @@ static enum sph_status read_bodies(struct yr *y, const struct ymap *root)
         TRY(refuse(y, &a, case_check_body_type(b->type)));
         if (b->type == BODY_SQUARE) {
             TRY(get_f32(y, &m, "width", REQ, &b->xdim, &a));
+            TRY(refuse(y, &a, case_check_positive(b->xdim)));
             TRY(get_f32(y, &m, "height", REQ, &b->zdim, &a));
+            TRY(refuse(y, &a, case_check_positive(b->zdim)));
             TRY(absent(y, &m, "bottom_width", "with type antifer"));
             TRY(absent(y, &m, "top_width", "with type antifer"));
         } else {
             TRY(get_f32(y, &m, "bottom_width", REQ, &b->antifer_bottom, &a));
+            TRY(refuse(y, &a, case_check_positive(b->antifer_bottom)));
             TRY(get_f32(y, &m, "top_width", REQ, &b->antifer_top, &a));
+            TRY(refuse(y, &a, case_check_antifer_top(b->antifer_bottom, b->antifer_top)));
             TRY(get_f32(y, &m, "height", REQ, &b->antifer_height, &a));
+            TRY(refuse(y, &a, case_check_positive(b->antifer_height)));
             TRY(absent(y, &m, "width", "with type square"));
         }
         TRY(get_f32(y, &m, "specific_weight", REQ, &b->specific_weight, &a));
+        TRY(refuse(y, &a, case_check_positive(b->specific_weight)));
         TRY(get_pair(y, &m, "bottom_left", 0, &b->x_bottom_left, &b->z_bottom_left, "[x, z]", el));
         TRY(get_pair(y, &m, "cog_shift", 0, &b->x_cog_shift, &b->z_cog_shift, "[x, z]", el));
         TRY(get_pair(y, &m, "velocity", 0, &b->u, &b->w, "[u, w]", el));

@@ -33,6 +33,7 @@ struct gen {
     float beta; /* box floor slope, radians */
     double dx, dz;
     int N, L; /* box length and height in spacings */
+    int N1;   /* beach: the flat bed in spacings */
 
     struct gen_particles p;
     int nbf, nbfm, nb; /* ends of the fixed, moving and floating boundary ranges */
@@ -40,6 +41,39 @@ struct gen {
     /* feature-file contents */
     struct sph_obstacle_file obstacle_file;
     struct sph_gate_file gate_file;
+    struct sph_bodies_file bodies_file;
+    size_t bodies_cap_file;
+    /* every paddle's block, in input order: the first goes to wavemaker,
+     * the last of the others to fort.66, all of them to wavemakers */
+    size_t npaddles, paddles_cap;
+    struct sph_wavemaker_file *paddles;
+
+    /* the legacy's COMMON state that carries from one paddle to the next:
+     * the stroke (the last one read) and the type-1 amplitudes */
+    float stroke;
+    size_t namp, amp_cap;
+    float *amp;
+
+    /* what the fill keeps clear (GENERATOR_SPEC.md §5.11.2) */
+    int paddle_exclusion; /* beach with a wavemaker: fluid only seaward of the last paddle */
+    struct gen_paddle_shape {
+        int type;
+        float x_centre, swl, flap_length, stroke, x_start_file;
+    } last_paddle;
+    struct gen_wedge_shape {
+        float bed_slope, x_start, x_finish, top;
+    } wedge; /* valid when c->has_wedge */
+    size_t nbodies, bodies_cap;
+    struct gen_body_shape {
+        int type;
+        float angle; /* radians */
+        float xc, zc; /* centre of gravity */
+        float xdim, zdim; /* square: nominal size */
+        float xmin, zmin; /* antifer: the snapped bottom-left corner */
+        float bottom, height, height_ratio, x_ratio; /* antifer: snapped sizes */
+    } *bodies;
+    /* the wedge's particles, for Benchmark_4_initialPositions.dat */
+    int wedge_first, wedge_last;
 
     /* the box of the last fill region, for the boundary pressure */
     double fill_xmin, fill_xmax, fill_zmin, fill_zmax;
@@ -60,16 +94,28 @@ enum sph_status gen_check_size(const struct sph_case *c, const char *outdir, str
 /* pieces, one file each */
 enum sph_status gen_check_supported(const struct sph_case *c, struct sph_err *err);
 void gen_derive(struct gen *g);
+void gen_link(struct gen *g, int nn, int prev, int next);
+/* The neighbour pointers of a particle along a wall, as the legacy sets
+ * them: the first of the wall is tested before the last. Forward: the
+ * previous particle is nn - 1; backward (walls built downwards in the
+ * normal's sense): nn + 1. */
+void gen_link_along(struct gen *g, int nn, int first, int last, int forward);
 /* Appends a particle (state zero) and returns its 1-based index, or 0 when
  * out of memory. */
 int gen_emit(struct gen *g, double x, double z, float u, float w);
 void gen_hydrostatic(struct gen *g, int nn, double zzmax);
 int gen_container(struct gen *g);
+int gen_beach_container(struct gen *g);
 int gen_wall(struct gen *g, const struct case_wall *w);
 int gen_obstacle_rect(struct gen *g, const struct case_obstacle *o);
 int gen_obstacle_trapezoid(struct gen *g, const struct case_obstacle *o);
 int gen_gate(struct gen *g, const struct case_gate *gt);
-int gen_fill(struct gen *g, const struct case_fill *f);
+int gen_wavemaker(struct gen *g, const struct case_wavemaker *w);
+int gen_wedge(struct gen *g, const struct case_wedge *w);
+int gen_body(struct gen *g, const struct case_body *b);
+/* a fill region over a bed of slope beta (radians) */
+int gen_fill(struct gen *g, const struct case_fill *f, float beta);
+int gen_solitary_wave(struct gen *g, const struct case_solitary_wave *w);
 int gen_set(struct gen *g);
 int gen_drop(struct gen *g);
 void gen_boundary_state(struct gen *g);

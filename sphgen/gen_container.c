@@ -1,48 +1,68 @@
-/* The container of a box: left wall, right wall, bottom
- * (GENERATOR_SPEC.md §5.2). Dynamic boundaries get two staggered layers;
- * repulsive boundaries one layer with neighbour pointers along the wall. */
+/* The container walls (GENERATOR_SPEC.md §5.2): of a box (left, right,
+ * bottom) and of a beach (left unless a paddle stands there, right, flat
+ * bed, sloping bed). Dynamic boundaries get two staggered layers; repulsive
+ * boundaries one layer with neighbour pointers along the wall. */
 #include <math.h>
 
 #include "gen.h"
 
-static void link(struct gen *g, int nn, int prev, int next)
+void gen_link(struct gen *g, int nn, int prev, int next)
 {
     g->p.prev[nn - 1] = prev;
     g->p.next[nn - 1] = next;
 }
 
+void gen_link_along(struct gen *g, int nn, int first, int last, int forward)
+{
+    if (forward) {
+        if (first)
+            gen_link(g, nn, nn, nn + 1);
+        else if (last)
+            gen_link(g, nn, nn - 1, nn);
+        else
+            gen_link(g, nn, nn - 1, nn + 1);
+    } else {
+        if (first)
+            gen_link(g, nn, nn + 1, nn);
+        else if (last)
+            gen_link(g, nn, nn, nn - 1);
+        else
+            gen_link(g, nn, nn + 1, nn - 1);
+    }
+}
+
 /* x = 0, k = 0..L */
 static int left_wall(struct gen *g)
 {
-    const int N0 = 0, L = g->L;
+    const int L = g->L;
     if (g->c->boundary == 2) {
         for (int k = 0; k <= L; k++)
-            if (!gen_emit(g, N0 * g->dx, k * g->dz, 0, 0))
+            if (!gen_emit(g, 0.0, k * g->dz, 0, 0))
                 return -1;
         for (int k = 0; k <= L; k++)
-            if (!gen_emit(g, (N0 - 0.5f) * g->dx, (k - 0.5f) * g->dz, 0, 0))
+            if (!gen_emit(g, -0.5f * g->dx, (k - 0.5f) * g->dz, 0, 0))
                 return -1;
-    } else {
+    } else if (g->c->boundary == 1) {
         for (int k = 0; k <= L; k++) {
             int nn = gen_emit(g, 0.0, k * g->dz, 0, 0);
             if (!nn)
                 return -1;
             if (k == 0)
-                link(g, nn, nn + 1, nn);
+                gen_link(g, nn, nn + 1, nn);
             else if (k == L)
-                link(g, nn, nn, nn - 1);
+                gen_link(g, nn, nn, nn - 1);
             else
-                link(g, nn, nn + 1, nn - 1);
+                gen_link(g, nn, nn + 1, nn - 1);
         }
     }
     return 0;
 }
 
-/* x = N dx, from the floor at x = N dx up to L */
-static int right_wall(struct gen *g)
+/* x = N dx, from the bed (which rises from n0 dx with slope beta) up to L */
+static int right_wall(struct gen *g, int n0, float beta)
 {
-    const int N0 = 0, N = g->N, L = g->L;
-    float hk = (float)((double)(N - N0) * g->dx * tanf(g->beta));
+    const int N = g->N, L = g->L;
+    float hk = (float)((double)(N - n0) * g->dx * tanf(beta));
     int lini = (int)lround(hk / g->dz);
     if (g->c->boundary == 2) {
         for (int k = lini; k <= L; k++)
@@ -51,46 +71,49 @@ static int right_wall(struct gen *g)
         for (int k = lini; k <= L; k++)
             if (!gen_emit(g, (N + 0.5f) * g->dx, (k - 0.5f) * g->dz, 0, 0))
                 return -1;
-    } else {
+    } else if (g->c->boundary == 1) {
         for (int k = lini; k <= L; k++) {
             int nn = gen_emit(g, N * g->dx, k * g->dz, 0, 0);
             if (!nn)
                 return -1;
             if (k == lini)
-                link(g, nn, nn, nn + 1);
+                gen_link(g, nn, nn, nn + 1);
             else if (k == L)
-                link(g, nn, nn - 1, nn);
+                gen_link(g, nn, nn - 1, nn);
             else
-                link(g, nn, nn - 1, nn + 1);
+                gen_link(g, nn, nn - 1, nn + 1);
         }
     }
     return 0;
 }
 
-static int bottom(struct gen *g)
+/* The bed from n0 dx to n dx rising with slope beta. Dynamic boundaries:
+ * the inner layer leaves out both ends (the walls, or the neighbouring
+ * bed, hold them) unless periodic in x; the outer layer is offset by half
+ * a spacing. Repulsive boundaries run over [ns, nf], which the caller
+ * gives (the legacy's beach uses int, not nint, there). */
+static int bed(struct gen *g, int n0, int n, float beta, int ns, int nf)
 {
-    const int N0 = 0, N = g->N;
-    const float tb = tanf(g->beta);
+    const float tb = tanf(beta);
     if (g->c->boundary == 2) {
-        /* the inner layer leaves out the corners the walls already hold */
-        int iend = g->c->periodic[0] == 1 ? N : N - 1;
-        for (int i = N0 + 1; i <= iend; i++)
-            if (!gen_emit(g, i * g->dx, (i - N0) * g->dx * tb, 0, 0))
+        int iend = g->c->periodic[0] == 1 ? n : n - 1;
+        for (int i = n0 + 1; i <= iend; i++)
+            if (!gen_emit(g, i * g->dx, (i - n0) * g->dx * tb + 0.0f, 0, 0))
                 return -1;
-        for (int i = N0; i <= N - 1; i++)
-            if (!gen_emit(g, (i + 0.5f) * g->dx, (i - N0) * g->dx * tb - 0.5f * g->dz, 0, 0))
+        for (int i = n0; i <= n - 1; i++)
+            if (!gen_emit(g, (i + 0.5f) * g->dx, (i - n0) * g->dx * tb + 0.0f - 0.5f * g->dz, 0, 0))
                 return -1;
-    } else {
-        for (int i = N0; i <= N; i++) {
-            int nn = gen_emit(g, i * g->dx, (i - N0) * g->dx * tb, 0, 0);
+    } else if (g->c->boundary == 1) {
+        for (int i = ns; i <= nf; i++) {
+            int nn = gen_emit(g, i * g->dx, (i - ns) * g->dx * tb + 0.0f, 0, 0);
             if (!nn)
                 return -1;
-            if (i == N0)
-                link(g, nn, nn, nn + 1);
-            else if (i == N)
-                link(g, nn, nn - 1, nn);
+            if (i == ns)
+                gen_link(g, nn, nn, nn + 1);
+            else if (i == nf)
+                gen_link(g, nn, nn - 1, nn);
             else
-                link(g, nn, nn - 1, nn + 1);
+                gen_link(g, nn, nn - 1, nn + 1);
         }
     }
     return 0;
@@ -99,9 +122,23 @@ static int bottom(struct gen *g)
 int gen_container(struct gen *g)
 {
     const struct sph_case *c = g->c;
-    if (c->periodic[0] != 1 && (left_wall(g) || right_wall(g)))
+    if (c->periodic[0] != 1 && (left_wall(g) || right_wall(g, 0, g->beta)))
         return -1;
-    if (c->periodic[2] != 1 && bottom(g))
+    if (c->periodic[2] != 1 && bed(g, 0, g->N, g->beta, 0, g->N))
+        return -1;
+    return 0;
+}
+
+int gen_beach_container(struct gen *g)
+{
+    const struct sph_case *c = g->c;
+    /* the end of the flat bed for repulsive boundaries: int, not nint */
+    const int nflat = (int)(c->flat_length / g->dx);
+    if (c->wavemaker_answer != 1 && left_wall(g))
+        return -1;
+    if (right_wall(g, g->N1, g->beta) || bed(g, 0, g->N1, 0.0f, 0, nflat))
+        return -1;
+    if (g->beta > 0 && bed(g, g->N1, g->N, g->beta, nflat + 1, g->N))
         return -1;
     return 0;
 }

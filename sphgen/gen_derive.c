@@ -37,6 +37,7 @@ void gen_derive(struct gen *g)
     g->beta = c->slope_deg * g->pi / 180;
     g->N = (int)lround((double)c->lx / c->dx);
     g->L = (int)lround((double)c->lz / c->dz);
+    g->N1 = (int)lround((double)c->flat_length / c->dx);
 }
 
 void gen_hydrostatic(struct gen *g, int nn, double zzmax)

@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ftn_number.h"
 #include "io_matlabin.h"
 #include "io_normals.h"
 #include "io_objects.h"
@@ -76,23 +77,48 @@ enum sph_status gen_outputs(const struct gen *g, struct outset *set, struct sph_
     const struct gen_particles *p = &g->p;
     struct strbuf *sb;
 
-    ADD("obstacle");
-    io_obstacle_write(sb, &g->obstacle_file);
+    /* an external geometry writes none of the feature files */
+    if (c->geometry != GEOM_EXTERNAL) {
+        ADD("obstacle");
+        io_obstacle_write(sb, &g->obstacle_file);
 
-    ADD("wavemaker");
-    struct sph_wavemaker_file wm = {.flag = c->wavemaker_answer};
-    io_wavemaker_write(sb, &wm);
+        ADD("wavemaker");
+        struct sph_wavemaker_file wm = {.flag = c->wavemaker_answer};
+        if (g->npaddles) {
+            wm = g->paddles[0];
+            wm.flag = c->wavemaker_answer;
+        }
+        io_wavemaker_write(sb, &wm);
+        if (g->npaddles > 1) {
+            /* the legacy writes the second and later paddles to unit 66,
+             * each truncating the last: fort.66 holds the last one */
+            ADD("fort.66");
+            io_wavemaker_write_block(sb, &g->paddles[g->npaddles - 1]);
+        }
+        if (g->npaddles) {
+            ADD("wavemakers");
+            io_wavemakers_write(sb, g->paddles, g->npaddles);
+        }
 
-    ADD("gate");
-    io_gate_write(sb, &g->gate_file);
+        ADD("gate");
+        io_gate_write(sb, &g->gate_file);
 
-    ADD("Tsunami_Landslide.txt");
-    struct sph_wedge_file wedge = {.flag = c->geometry == GEOM_BOX ? 0 : c->wedge_answer};
-    io_wedge_write(sb, &wedge);
+        ADD("Tsunami_Landslide.txt");
+        struct sph_wedge_file wedge = {.flag = c->geometry == GEOM_BOX ? 0 : c->wedge_answer,
+                                       .bed_slope = g->wedge.bed_slope};
+        io_wedge_write(sb, &wedge);
+        if (c->has_wedge) {
+            ADD("Benchmark_4_initialPositions.dat");
+            for (int i = g->wedge_first; i <= g->wedge_last; i++) {
+                ftn_e(sb, p->x[i - 1], 18, 10);
+                ftn_e(sb, p->z[i - 1], 18, 10);
+                sb_putc(sb, '\n');
+            }
+        }
 
-    ADD("Floating_Bodies.txt");
-    struct sph_bodies_file bodies = {.flag = c->body_answer, .nbfm = g->nbfm};
-    io_bodies_write(sb, &bodies);
+        ADD("Floating_Bodies.txt");
+        io_bodies_write(sb, &g->bodies_file);
+    }
 
     ADD("INDAT");
     struct sph_indat indat;

@@ -59,5 +59,11 @@ void gen_free(struct gen *g)
     free(p->next);
     io_obstacle_free(&g->obstacle_file);
     io_gate_free(&g->gate_file);
+    io_bodies_free(&g->bodies_file);
+    for (size_t i = 0; i < g->npaddles; i++)
+        io_wavemaker_free(&g->paddles[i]);
+    free(g->paddles);
+    free(g->amp);
+    free(g->bodies);
     memset(g, 0, sizeof *g);
 }

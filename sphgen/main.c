@@ -146,7 +146,9 @@ int main(int argc, char **argv)
 
     struct gen g;
     struct outset set;
-    st = gen_check_supported(&c, &err);
+    st = case_load_files(&c, input && strcmp(input, "-") ? input : NULL, notes, &err);
+    if (!st)
+        st = gen_check_supported(&c, &err);
     if (!st)
         st = gen_check_size(&c, outdir, &err);
     if (!st)

@@ -92,15 +92,44 @@ sph_test(header_compiles LABEL gen
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_CASES}/Case2/Case2.txt)
 
 # ---- generator output against the legacy generator, byte for byte
-foreach(n 1 2)
-  # the legacy demo input and our own rewording of it give the same files
+foreach(n 1 2 3 6 7)
+  # the legacy demo input (Case7 with its paddle file, read in place) and,
+  # where it generates the same, our own rewording of it
   sph_test(gen_legacy_Case${n} LABEL gen
            COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen>
                    ${SPH_LEGACY_DIR}/cases/Case${n}/Case${n}.txt ${SPH_LEGACY_DIR}/gen/Case${n})
+endforeach()
+foreach(n 1 2 3 6)
   sph_test(gen_ours_Case${n} LABEL gen
            COMMAND bash ${SCRIPTS}/gen_compare.sh $<TARGET_FILE:sphgen>
                    ${SPH_CASES}/Case${n}/Case${n}.txt ${SPH_LEGACY_DIR}/gen/Case${n})
 endforeach()
+# Case4 and Case8 have no legacy generator output: the counts of
+# GENERATOR_SPEC.md §5.14, the files of §6.1 and the values the spec quotes
+set(case4_files obstacle wavemaker gate Tsunami_Landslide.txt Benchmark_4_initialPositions.dat
+    Floating_Bodies.txt INDAT NORMALS.init IPART matlabin)
+set(case4_checks "Tsunami_Landslide.txt:1:           1" "Tsunami_Landslide.txt:2:  0.499999970    "
+    "Benchmark_4_initialPositions.dat:1:  0.8000000000E+01  0.2880000000E+01"
+    "NORMALS.init:317:  0.34727976E+00  -0.93776155E+00    317      0    316    318   0.89200001E+01   0.33199999E+01 ")
+set(case8_files obstacle wavemaker gate Tsunami_Landslide.txt Floating_Bodies.txt INDAT IPART matlabin)
+set(case8_checks "obstacle:7:   2.99999993E-02" "obstacle:9:   1.57079637    ")
+foreach(src legacy ours)
+  if(src STREQUAL legacy)
+    set(dir ${SPH_LEGACY_DIR}/cases)
+  else()
+    set(dir ${SPH_CASES})
+  endif()
+  sph_test(gen_counts_${src}_Case4 LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_counts.sh $<TARGET_FILE:sphgen> ${dir}/Case4/Case4.txt
+                   6608 317 281 317 ${case4_files} -- ${case4_checks})
+  sph_test(gen_counts_${src}_Case8 LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_counts.sh $<TARGET_FILE:sphgen> ${dir}/Case8/Case8.txt
+                   5583 1128 1054 1054 ${case8_files} -- ${case8_checks})
+endforeach()
+# our Case7's paddle motion is the documented script's output
+sph_test(case7_paddle_file LABEL gen
+         COMMAND bash -c "bash \"$1\" | cmp - \"$2\" && echo ok: FocusWavePaddle.dat is what the script writes"
+                 _ ${SPH_CASES}/Case7/focused_wave_paddle.sh ${SPH_CASES}/Case7/FocusWavePaddle.dat)
 
 # synthetic cases: byte-identical where the legacy generator accepted the
 # input, refused (exit 2, the line named, no files) where it stopped.
@@ -148,20 +177,12 @@ endif()
 foreach(e word_for_number word_for_int real_for_int option_range_bc option_range_eos
           option_range_restart option_range_periodic missing_line truncated_value empty_file
           zero_spacing negative_spacing fill_outside_box fill_below_box box_too_small
-          negative_box nan_value riemann_artificial unsupported_external unsupported_wavemaker
-          unsupported_body)
+          negative_box nan_value riemann_artificial paddle_word paddle_file_missing
+          paddle_file_truncated paddle_file_word body_word body_zero_size body_negative_density
+          external_missing external_truncated external_word)
+
   sph_test(gen_error_${e} LABEL errors
            COMMAND bash ${SCRIPTS}/gen_errors.sh $<TARGET_FILE:sphgen> ${SPH_CASES}/Case1/Case1.txt ${e})
-endforeach()
-# demo cases whose geometry or objects are not generated yet
-foreach(c "Case3;15;beach geometry" "Case4;15;beach geometry" "Case6;14;beach geometry"
-          "Case7;14;beach geometry" "Case8;33;a floating body")
-  list(GET c 0 name)
-  list(GET c 1 line)
-  list(GET c 2 what)
-  sph_test(gen_unsupported_${name} LABEL errors
-           COMMAND bash ${SCRIPTS}/gen_refuse.sh $<TARGET_FILE:sphgen>
-                   ${SPH_CASES}/${name}/${name}.txt ${line} "${what} is not supported yet")
 endforeach()
 # ---- sphsolve: physics against analytic results and the legacy runs
 sph_test(hydrostatic_tank LABEL agreement

@@ -5,19 +5,10 @@
 sph_test_program(test_yaml_roundtrip LABEL gen LIBS sphgenlib ARGS ${SPH_CASES})
 
 # the generated files are the Case file's, byte for byte
-foreach(n 1 2)
+foreach(n 1 2 3 4 6 7 8)
   sph_test(yaml_gen_Case${n} LABEL gen
            COMMAND bash ${SCRIPTS}/yaml_gen_compare.sh $<TARGET_FILE:sphgen>
                    ${SPH_CASES}/Case${n}/Case${n}.txt)
-endforeach()
-# not generated yet: the YAML stops where the Case file stops, at the key
-foreach(c "Case3;^  geometry: beach" "Case4;^  geometry: beach" "Case6;^  geometry: beach"
-          "Case7;^  geometry: beach" "Case8;^  - type: square")
-  list(GET c 0 name)
-  list(GET c 1 key)
-  sph_test(yaml_unsupported_${name} LABEL errors
-           COMMAND bash ${SCRIPTS}/yaml_refuse.sh $<TARGET_FILE:sphgen>
-                   ${SPH_CASES}/${name}/${name}.txt "${key}")
 endforeach()
 # the legacy's synthetic inputs, through YAML
 sph_test(yaml_synthetic LABEL gen
