@@ -39,6 +39,7 @@ add_library(sphgenlib STATIC
     gen_body.c
     gen_fill.c
     gen_normals.c
+    gen_check.c
     gen_run.c
     gen_output.c
     options_header.c

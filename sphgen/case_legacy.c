@@ -533,6 +533,7 @@ static enum sph_status read_beach(struct rd *x)
     }
     TRY(read_bodies(x));
     TRY(rd_int(x, "fill the flat region", &c->fill_flat));
+    c->line.initial = x->line;
     if (c->fill_flat == 1)
         TRY(read_beach_fill(x, &c->beach_flat));
     TRY(rd_int(x, "fill the sloping region", &c->fill_slope));

@@ -1403,6 +1403,7 @@ static enum sph_status read_beach_fluid(struct yr *y, const struct ymap *m)
                                            "drop", NULL};
     for (int k = 0; box_only[k]; k++)
         TRY(absent(y, m, box_only[k], "with geometry box"));
+    c->line.initial = m->line;
     TRY(get_map(y, m, "flat", OPT, region_keys, &r));
     if (r.n) {
         c->fill_flat = 1;

@@ -6,6 +6,7 @@
 #define SPH_GEN_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "case.h"
 #include "io_normals.h"
@@ -75,6 +76,14 @@ struct gen {
     /* the wedge's particles, for Benchmark_4_initialPositions.dat */
     int wedge_first, wedge_last;
 
+    /* the input record that made each range of particles, for messages:
+     * sources[k] made particles sources[k].first .. sources[k+1].first - 1 */
+    size_t nsources, sources_cap;
+    struct gen_source {
+        int first, line;
+        const char *what;
+    } *sources;
+
     /* the box of the last fill region, for the boundary pressure */
     double fill_xmin, fill_xmax, fill_zmin, fill_zmax;
 };
@@ -83,6 +92,16 @@ struct gen {
  * supported yet") what it cannot generate yet, before producing anything. */
 enum sph_status gen_run(struct gen *g, const struct sph_case *c, struct sph_err *err);
 void gen_free(struct gen *g);
+
+/* After generating, before writing (gen_check.c): warns (warnings, may be
+ * NULL) of a case that made no fluid particle, of particles outside the
+ * box and of particles that coincide, naming the records that made them.
+ * The legacy writes such cases, and so does sphgen: SPH_OK. */
+enum sph_status gen_check_result(const struct gen *g, FILE *warnings, struct sph_err *err);
+/* the record that made the particles from the next one on */
+int gen_mark(struct gen *g, int line, const char *what);
+/* the record that made particle nn (1-based) */
+const struct gen_source *gen_source_of(const struct gen *g, int nn);
 
 /* Before generating: an estimate of the particle count (gen_size.c), and
  * the refusal (SPH_EINPUT, with the numbers) of a case whose particles

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "gen.h"
+#include "sph_array.h"
 
 static int grow(struct gen_particles *p)
 {
@@ -45,6 +46,26 @@ int gen_emit(struct gen *g, double x, double z, float u, float w)
     return (int)p->n;
 }
 
+int gen_mark(struct gen *g, int line, const char *what)
+{
+    struct gen_source *s = SPH_PUSH(g->sources, g->nsources, g->sources_cap);
+    if (!s)
+        return -1;
+    s->first = (int)g->p.n + 1;
+    s->line = line;
+    s->what = what;
+    return 0;
+}
+
+const struct gen_source *gen_source_of(const struct gen *g, int nn)
+{
+    static const struct gen_source none = {0, 0, "particle"};
+    const struct gen_source *found = &none;
+    for (size_t k = 0; k < g->nsources && g->sources[k].first <= nn; k++)
+        found = &g->sources[k];
+    return found;
+}
+
 void gen_free(struct gen *g)
 {
     struct gen_particles *p = &g->p;
@@ -65,5 +86,6 @@ void gen_free(struct gen *g)
     free(g->paddles);
     free(g->amp);
     free(g->bodies);
+    free(g->sources);
     memset(g, 0, sizeof *g);
 }

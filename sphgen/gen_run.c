@@ -18,14 +18,16 @@ enum sph_status gen_check_supported(const struct sph_case *c, struct sph_err *er
 static int fixed_boundaries(struct gen *g)
 {
     const struct sph_case *c = g->c;
-    if (c->geometry == GEOM_BEACH ? gen_beach_container(g) : gen_container(g))
+    if (gen_mark(g, c->line.geometry, "container walls") ||
+        (c->geometry == GEOM_BEACH ? gen_beach_container(g) : gen_container(g)))
         return -1;
     for (size_t i = 0; i < c->walls.n; i++)
-        if (gen_wall(g, &c->walls.v[i]))
+        if (gen_mark(g, c->walls.v[i].line, "wall") || gen_wall(g, &c->walls.v[i]))
             return -1;
     for (size_t i = 0; i < c->obstacles.n; i++) {
         const struct case_obstacle *o = &c->obstacles.v[i];
-        if (o->shape == OBST_RECT ? gen_obstacle_rect(g, o) : gen_obstacle_trapezoid(g, o))
+        if (gen_mark(g, o->line, "obstacle") ||
+            (o->shape == OBST_RECT ? gen_obstacle_rect(g, o) : gen_obstacle_trapezoid(g, o)))
             return -1;
     }
     return 0;
@@ -35,12 +37,13 @@ static int moving_boundaries(struct gen *g)
 {
     const struct sph_case *c = g->c;
     for (size_t i = 0; i < c->wavemakers.n; i++)
-        if (gen_wavemaker(g, &c->wavemakers.v[i]))
+        if (gen_mark(g, c->wavemakers.v[i].line, "wavemaker") ||
+            gen_wavemaker(g, &c->wavemakers.v[i]))
             return -1;
     for (size_t i = 0; i < c->gates.n; i++)
-        if (gen_gate(g, &c->gates.v[i]))
+        if (gen_mark(g, c->gates.v[i].line, "gate") || gen_gate(g, &c->gates.v[i]))
             return -1;
-    if (c->has_wedge && gen_wedge(g, &c->wedge))
+    if (c->has_wedge && (gen_mark(g, c->wedge.line, "sliding wedge") || gen_wedge(g, &c->wedge)))
         return -1;
     return 0;
 }
@@ -49,21 +52,26 @@ static int fluid(struct gen *g)
 {
     const struct sph_case *c = g->c;
     if (c->geometry == GEOM_BEACH) {
-        if (c->fill_flat == 1 && gen_fill(g, &c->beach_flat, 0.0f))
+        if (c->fill_flat == 1 && (gen_mark(g, c->beach_flat.line, "flat-bed water") ||
+                                  gen_fill(g, &c->beach_flat, 0.0f)))
             return -1;
-        if (c->fill_slope == 1 && gen_fill(g, &c->beach_slope, g->beta))
+        if (c->fill_slope == 1 && (gen_mark(g, c->beach_slope.line, "beach water") ||
+                                   gen_fill(g, &c->beach_slope, g->beta)))
             return -1;
-        if (c->add_wave == 1 && gen_solitary_wave(g, &c->wave))
+        if (c->add_wave == 1 &&
+            (gen_mark(g, c->wave.line, "solitary wave") || gen_solitary_wave(g, &c->wave)))
             return -1;
         return 0;
     }
     if (c->initial == INIT_FILL) {
         for (size_t i = 0; i < c->fills.n; i++)
-            if (gen_fill(g, &c->fills.v[i], g->beta))
+            if (gen_mark(g, c->fills.v[i].line, "fill region") || gen_fill(g, &c->fills.v[i], g->beta))
                 return -1;
         return 0;
     }
-    return c->initial == INIT_SET ? gen_set(g) : gen_drop(g);
+    if (c->initial == INIT_SET)
+        return gen_mark(g, c->line.initial, "particle list") || gen_set(g);
+    return gen_mark(g, c->drop.line, "drop") || gen_drop(g);
 }
 
 /* INI_POS_VEL's particles as they are: boundaries first, then fluid, at
@@ -96,7 +104,7 @@ enum sph_status gen_run(struct gen *g, const struct sph_case *c, struct sph_err 
     g->paddle_exclusion = c->geometry == GEOM_BEACH && c->wavemaker_answer == 1 && c->wavemakers.n;
 
     if (c->geometry == GEOM_EXTERNAL) {
-        if (external(g))
+        if (gen_mark(g, c->line.geometry, "INI_POS_VEL") || external(g))
             return OOM(err);
         gen_boundary_state(g);
         return SPH_OK;
@@ -109,7 +117,7 @@ enum sph_status gen_run(struct gen *g, const struct sph_case *c, struct sph_err 
     g->nbfm = (int)g->p.n;
     g->bodies_file.nbfm = g->nbfm;
     for (size_t i = 0; i < c->bodies.n; i++)
-        if (gen_body(g, &c->bodies.v[i]))
+        if (gen_mark(g, c->bodies.v[i].line, "floating body") || gen_body(g, &c->bodies.v[i]))
             return OOM(err);
     g->nb = (int)g->p.n;
     if (fluid(g))

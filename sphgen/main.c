@@ -151,10 +151,13 @@ int main(int argc, char **argv)
         st = gen_check_supported(&c, &err);
     if (!st)
         st = gen_check_size(&c, outdir, &err);
-    if (!st)
+    if (!st) {
         st = gen_run(&g, &c, &err);
-    else
+        if (!st)
+            st = gen_check_result(&g, stderr, &err);
+    } else {
         memset(&g, 0, sizeof g);
+    }
     if (!st)
         st = outset_init(&set, outdir, &err);
     if (!st) {
