@@ -11,6 +11,13 @@ const char *case_check_positive(double v)
     return isfinite(v) && v > 0 ? NULL : "a number > 0";
 }
 
+const char *case_warn_beach_slope(float deg)
+{
+    return deg > 0 ? NULL
+                   : "a beach slope of 0 degrees or less makes no sloping bed (the legacy "
+                     "generates none): only the flat part has a bed";
+}
+
 const char *case_check_antifer_top(float bottom, float top)
 {
     /* top = 0 is a triangle; a top wider than the bottom turns the flanks

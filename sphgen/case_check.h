@@ -68,6 +68,7 @@ const char *case_warn_filter(int v, struct case_text *t);
 const char *case_warn_kernel_correction(int v, struct case_text *t);
 const char *case_warn_viscosity(int v, struct case_text *t);
 const char *case_warn_eos(int eos);
+const char *case_warn_beach_slope(float deg);
 const char *case_warn_lattice(int v, struct case_text *t);
 const char *case_warn_fill(int axis, double lo, double hi, struct case_text *t);
 const char *case_note_riemann(int riemann, int density_filter);

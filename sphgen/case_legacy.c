@@ -497,6 +497,7 @@ static enum sph_status read_beach(struct rd *x)
     TRY(finite(x, "length of the flat bed", c->flat_length));
     TRY(rd_f32(x, "beach slope", &c->slope_deg));
     TRY(finite(x, "beach slope", c->slope_deg));
+    warn_if(x, case_warn_beach_slope(c->slope_deg));
     TRY(read_periodic(x));
     TRY(rd_int(x, "add wavemaker (no left wall)", &c->wavemaker_answer));
     TRY(read_obstacles(x, &c->obstacle_answer));

@@ -1014,6 +1014,8 @@ static enum sph_status read_domain(struct yr *y, const struct ymap *root)
         TRY(get_f32(y, &m, "flat_length", REQ, &c->flat_length, &a));
         TRY(refuse(y, &a, case_check_finite(c->flat_length)));
         TRY(get_f32(y, &m, "slope", REQ, &c->slope_deg, &a));
+        if (case_warn_beach_slope(c->slope_deg))
+            warn_at(y, &a, case_warn_beach_slope(c->slope_deg));
     } else {
         TRY(absent(y, &m, "flat_length", "with geometry beach"));
         TRY(get_f32(y, &m, "slope", OPT, &c->slope_deg, &a));

@@ -34,8 +34,7 @@ static void outside(const struct gen *g, FILE *warnings)
     const struct gen_source *s = gen_source_of(g, first);
     fprintf(warnings,
             "%s:%d: warning: %s: %zu particle(s) outside the box [0, %.9g] x [0, %.9g] (by more "
-            "than a spacing), the first: %d at (%.9g, %.9g); the solver drops particles that "
-            "leave the box\n",
+            "than a spacing), the first: %d at (%.9g, %.9g)\n",
             c->source, s->line, s->what, count, (double)c->lx, (double)c->lz, first,
             g->p.x[first - 1], g->p.z[first - 1]);
 }
@@ -82,8 +81,8 @@ static void coincident(const struct gen *g, FILE *warnings)
             order[fill[cell[i]]++] = i;
         free(fill);
     }
-    size_t pairs = 0;
-    int first_a = 0, first_b = 0;
+    size_t pairs = 0, overlaps = 0;
+    int first_a = 0, first_b = 0, overlap_body = 0, overlap_wall = 0;
     for (size_t i = 0; i < n; i++) {
         const size_t cx = cell[i] % nx, cz = cell[i] / nx;
         for (size_t kz = cz ? cz - 1 : 0; kz <= cz + 1 && kz < nz; kz++)
@@ -91,8 +90,16 @@ static void coincident(const struct gen *g, FILE *warnings)
                 const size_t k = kz * nx + kx;
                 for (size_t m = start[k]; m < start[k + 1]; m++) {
                     const size_t j = order[m];
-                    if (j <= i || fabs(p->x[j] - p->x[i]) >= 0.1 * dx ||
-                        fabs(p->z[j] - p->z[i]) >= 0.1 * dz)
+                    if (j <= i)
+                        continue;
+                    const double ax = fabs(p->x[j] - p->x[i]), az = fabs(p->z[j] - p->z[i]);
+                    /* a floating body's particle within half a spacing of
+                     * a wall's or an obstacle's: the body overlaps it */
+                    const int bi = (int)i >= g->nbfm && (int)i < g->nb, bj = (int)j >= g->nbfm && (int)j < g->nb;
+                    if (ax < 0.5 * dx && az < 0.5 * dz && bi != bj &&
+                        (int)(bi ? j : i) < g->nbfm && !overlaps++)
+                        overlap_body = (int)(bi ? i : j) + 1, overlap_wall = (int)(bi ? j : i) + 1;
+                    if (ax >= 0.1 * dx || az >= 0.1 * dz)
                         continue;
                     if (!pairs++) {
                         first_a = (int)i + 1;
@@ -109,6 +116,14 @@ static void coincident(const struct gen *g, FILE *warnings)
                 "%d (%s, line %d) at (%.9g, %.9g)\n",
                 g->c->source, pairs, first_a, a->what, a->line, first_b, b->what, b->line,
                 p->x[first_a - 1], p->z[first_a - 1]);
+    }
+    if (overlaps) {
+        const struct gen_source *a = gen_source_of(g, overlap_body), *b = gen_source_of(g, overlap_wall);
+        fprintf(warnings,
+                "%s:%d: warning: floating body: it overlaps the %s of line %d (%zu particle "
+                "pair(s) within half a spacing, the first: %d and %d at (%.9g, %.9g))\n",
+                g->c->source, a->line, b->what, b->line, overlaps, overlap_body, overlap_wall,
+                p->x[overlap_body - 1], p->z[overlap_body - 1]);
     }
 done:
     free(start);
