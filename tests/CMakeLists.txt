@@ -126,6 +126,19 @@ foreach(src legacy ours)
            COMMAND bash ${SCRIPTS}/gen_counts.sh $<TARGET_FILE:sphgen> ${dir}/Case8/Case8.txt
                    5583 1128 1054 1054 ${case8_files} -- ${case8_checks})
 endforeach()
+# the generator's branches the demos miss, each worked out by hand
+# (tests/data/branches/*.expect), and each through YAML and back
+file(GLOB_RECURSE branch_expects "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/*.expect")
+list(SORT branch_expects)
+foreach(e ${branch_expects})
+  get_filename_component(name ${e} NAME_WE)
+  get_filename_component(dir ${e} DIRECTORY)
+  sph_test(gen_branch_${name} LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_hand.sh $<TARGET_FILE:sphgen> ${dir}/${name}.txt ${e})
+  sph_test(yaml_branch_${name} LABEL gen
+           COMMAND bash ${SCRIPTS}/yaml_gen_compare.sh $<TARGET_FILE:sphgen> ${dir}/${name}.txt
+                   --fresh-only)
+endforeach()
 # our Case7's paddle motion is the documented script's output
 sph_test(case7_paddle_file LABEL gen
          COMMAND bash -c "bash \"$1\" | cmp - \"$2\" && echo ok: FocusWavePaddle.dat is what the script writes"

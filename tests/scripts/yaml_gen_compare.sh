@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# yaml_gen_compare.sh SPHGEN CASEFILE.txt
+# yaml_gen_compare.sh SPHGEN CASEFILE.txt [--fresh-only]
 # The YAML versions of a Case file generate the same files, byte for byte:
 # the committed CASEFILE.yaml beside it and a fresh 'sphgen --to-yaml'
 # conversion. Only the case's own name in the comment at the top of
@@ -7,6 +7,8 @@
 set -u
 sphgen=$1 txt=$2
 committed=${txt%.txt}.yaml
+# --fresh-only: a Case file with no committed YAML beside it
+[ "${3:-}" = --fresh-only ] && committed=
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
@@ -27,7 +29,7 @@ done
 "$sphgen" --to-yaml "$txt" > "$work/fresh.yaml" 2> "$work/convert.stderr" ||
     { echo "FAIL: sphgen --to-yaml $txt exited with $?"; cat "$work/convert.stderr"; exit 1; }
 gen "$txt" "$work/txt" || exit 1
-for y in "$committed" "$work/fresh.yaml"; do
+for y in ${committed:+"$committed"} "$work/fresh.yaml"; do
     out="$work/yaml_$(basename "$y" .yaml)"
     gen "$y" "$out" || continue
     a=$(cd "$work/txt" && ls) b=$(cd "$out" && ls)
