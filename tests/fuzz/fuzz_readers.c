@@ -35,7 +35,9 @@
 #include "io_indat.h"
 #include "io_matlabin.h"
 #include "io_normals.h"
+#include "io_ini_pos_vel.h"
 #include "io_objects.h"
+#include "io_paddle_motion.h"
 #include "io_part.h"
 #include "io_restart.h"
 #include "io_resume.h"
@@ -244,6 +246,25 @@ static void fuzz_wavemaker(const char *text, size_t len)
     if (!checked(io_wavemaker_read(text, len, NAME, &w, &err), &err) && w.nfreq > 0 && !w.freq)
         die("wave components counted but not returned", NULL);
     io_wavemaker_free(&w);
+}
+
+static void fuzz_ini_pos_vel(const char *text, size_t len)
+{
+    struct sph_ini_pos_vel e;
+    struct sph_err err;
+    if (!checked(io_ini_pos_vel_read(text, len, NAME, &e, &err), &err) &&
+        !(e.np >= 1 && e.nbf >= 0 && e.nbf <= e.nb && e.nb <= e.np && e.x && e.z && e.u && e.w))
+        die("INI_POS_VEL accepted with inconsistent counts", NULL);
+    io_ini_pos_vel_free(&e);
+}
+
+static void fuzz_paddle_motion(const char *text, size_t len)
+{
+    struct sph_paddle_motion m;
+    struct sph_err err;
+    if (!checked(io_paddle_motion_read(text, len, NAME, &m, &err), &err) && (m.n < 1 || !m.x))
+        die("a paddle motion accepted without a record", NULL);
+    io_paddle_motion_free(&m);
 }
 
 static void fuzz_bodies(const char *text, size_t len)
@@ -503,6 +524,8 @@ static const struct fuzz_reader readers[] = {
     {"matlabin", fuzz_matlabin},
     {"h5", fuzz_h5},
     {"resume", fuzz_resume},
+    {"ini_pos_vel", fuzz_ini_pos_vel},
+    {"paddle_motion", fuzz_paddle_motion},
 };
 
 static const struct fuzz_reader *find_reader(const char *name)

@@ -81,12 +81,16 @@ set(fuzz_energy 4096 "${G}/run/ENERGY" "${L}/runs/*/ENERGY")
 set(fuzz_matlabin 1024 "${G}/*/matlabin" "${L}/gen/*/matlabin")
 set(fuzz_h5 32768 "${G}/h5")
 set(fuzz_resume 65536 "${G}/run/RESUME.bin")
+set(fuzz_ini_pos_vel 4096 "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/external/INI_POS_VEL")
+set(fuzz_paddle_motion 4096 "${SPH_CASES}/Case7/FocusWavePaddle.dat"
+    "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/file_paddle/motion.dat"
+    "${L}/cases/Case7/FocusWavePaddle.dat")
 # failures inside these libraries do not count (run_fuzz.sh --foreign):
 # libhdf5 and the compression libraries it calls
 set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
 set(SPH_FUZZ_READERS case_legacy case_yaml indat part restart normals wavemaker gate obstacle
-    wedge bodies dt energy matlabin h5 resume)
+    wedge bodies dt energy matlabin h5 resume ini_pos_vel paddle_motion)
 foreach(r IN LISTS SPH_FUZZ_READERS)
   add_executable(fuzz_${r} ${FZ}/fuzz_readers.c)
   target_compile_definitions(fuzz_${r} PRIVATE FUZZ_READER=${r})
