@@ -25,8 +25,18 @@ static double clipped(double a, double b, double len)
     return hi - lo;
 }
 
+/* a fill region: its rows start at the floor whatever ZMin says */
+static double region(const struct sph_case *c, const struct case_fill *f)
+{
+    const double per_cell = c->lattice == 2 ? 2 : 1;
+    return per_cell * along(clipped(f->xmin, f->xmax, c->lx), c->dx) *
+           along(clipped(0, f->zmax, c->lz), c->dz);
+}
+
 double gen_estimate_particles(const struct sph_case *c)
 {
+    if (c->geometry == GEOM_EXTERNAL) /* INI_POS_VEL says, and is read already */
+        return c->external.np;
     const double dx = c->dx, dz = c->dz, lx = c->lx, lz = c->lz;
     const double per_cell = c->lattice == 2 ? 2 : 1;
     /* the container: two layers round the box */
@@ -43,15 +53,31 @@ double gen_estimate_particles(const struct sph_case *c)
         if (o->shape != OBST_RECT) /* a trapezoid: its outline within the box */
             n += 4 * (along(lx, dx) + along(lz, dz));
     }
-    if (c->initial == INIT_FILL) {
+    for (size_t i = 0; i < c->wavemakers.n; i++)
+        n += 2 * along(c->wavemakers.v[i].zmax - c->wavemakers.v[i].zmin, dz);
+    for (size_t i = 0; i < c->bodies.n; i++) { /* the outline, each corner twice */
+        const struct case_body *b = &c->bodies.v[i];
+        const double w = b->type == BODY_SQUARE ? b->xdim : b->antifer_bottom;
+        const double h = b->type == BODY_SQUARE ? b->zdim : b->antifer_height;
+        n += 2 * (along(w, dx) + 1) + 2 * (along(h, dz) + 1);
+    }
+    if (c->has_wedge)
+        n += 2 * (along(c->wedge.length, c->wedge.dxw) + along(c->h_swl + c->wedge.big_delta, c->wedge.dzw) + 2);
+    /* regions may overlap: never more fluid than the box holds */
+    const double box = per_cell * along(lx, dx) * along(lz, dz);
+    if (c->geometry == GEOM_BEACH) {
         double fluid = 0;
-        for (size_t i = 0; i < c->fills.n; i++) {
-            const struct case_fill *f = &c->fills.v[i];
-            fluid += per_cell * along(clipped(f->xmin, f->xmax, lx), dx) *
-                     along(clipped(f->zmin, f->zmax, lz), dz);
-        }
-        /* regions may overlap: never more than the box holds */
-        double box = per_cell * along(lx, dx) * along(lz, dz);
+        if (c->fill_flat == 1)
+            fluid += region(c, &c->beach_flat);
+        if (c->fill_slope == 1)
+            fluid += region(c, &c->beach_slope);
+        if (c->add_wave == 1)
+            fluid += 2 * along(c->wave.xmax - c->wave.xmin, dx);
+        n += fluid < box ? fluid : box;
+    } else if (c->initial == INIT_FILL) {
+        double fluid = 0;
+        for (size_t i = 0; i < c->fills.n; i++)
+            fluid += region(c, &c->fills.v[i]);
         n += fluid < box ? fluid : box;
     } else if (c->initial == INIT_SET) {
         n += (double)c->set_particles.n;
