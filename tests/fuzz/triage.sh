@@ -18,6 +18,13 @@ export ASAN_OPTIONS="allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 report=$(timeout 60 "$fuzzer" -timeout=10 -rss_limit_mb=2048 "$input" 2>&1)
 rc=$?
+# An out-of-memory report from the resident-size watchdog has no stack:
+# again with a malloc limit below it, which reports the allocation's stack
+if [ $rc -ne 0 ] && printf '%s' "$report" | grep -q "out-of-memory (used:" &&
+    ! printf '%s' "$report" | grep -q "in malloc"; then
+    report=$(timeout 60 "$fuzzer" -timeout=10 -rss_limit_mb=4096 -malloc_limit_mb=1024 "$input" 2>&1)
+    rc=$?
+fi
 if [ $rc -eq 0 ]; then
     echo clean
     exit 0
