@@ -1,7 +1,8 @@
 /* Refusing, before anything is generated, a case too big to generate: an
  * estimate of its particle count from its extents (an upper bound up to
- * lattice rounding), against what the legacy files can count, the memory
- * sphgen needs and the disk IPART needs. */
+ * lattice rounding: every loop of the generators is bounded by one of its
+ * terms), against what the legacy files can count, the memory sphgen needs
+ * and the disk IPART needs. */
 #include <limits.h>
 #include <math.h>
 
@@ -15,22 +16,28 @@
 #define IPART_ROW_BYTES 113.0
 #define PI 3.14159265358979323846
 
-/* points at spacing d along a length */
-static double along(double len, double d) { return len > 0 ? len / d + 1 : 1; }
+/* rows (or columns) at spacing d from lo to hi, either way round */
+static double span(double lo, double hi, double d) { return fabs(hi - lo) / d + 2; }
 
-/* the part of [a, b] inside [0, len] */
-static double clipped(double a, double b, double len)
-{
-    double lo = a > 0 ? a : 0, hi = b < len ? b : len;
-    return hi - lo;
-}
-
-/* a fill region: its rows start at the floor whatever ZMin says */
-static double region(const struct sph_case *c, const struct case_fill *f)
+/* A fill region over a floor of slope tb (tan beta): its columns are the
+ * entered x range (not clipped: the legacy fills outside the box too), its
+ * rows run from the floor, which falls below 0 on a falling floor, to
+ * ZMax capped at h_SWL, whatever ZMin says. */
+static double region(const struct sph_case *c, const struct case_fill *f, double tb)
 {
     const double per_cell = c->lattice == 2 ? 2 : 1;
-    return per_cell * along(clipped(f->xmin, f->xmax, c->lx), c->dx) *
-           along(clipped(0, f->zmax, c->lz), c->dz);
+    const double top = fmax(fmin(f->zmax, c->h_swl), 0);
+    const double floor = fmin(0, (f->xmax - f->xmin) * tb);
+    return per_cell * span(f->xmin, f->xmax, c->dx) * span(floor, top, c->dz);
+}
+
+/* the container: left wall, right wall from the floor's end, the floor
+ * (flat, then rising from n0 dx with slope tb on a beach) */
+static double container(const struct sph_case *c, double n0, double tb)
+{
+    const double lx = c->lx, lz = c->lz, dx = c->dx, dz = c->dz;
+    const double hk = (lx - n0 * dx) * tb;
+    return 2 * (span(0, lz, dz) + span(hk, lz, dz) + span(0, lx, dx) + 1);
 }
 
 double gen_estimate_particles(const struct sph_case *c)
@@ -39,53 +46,62 @@ double gen_estimate_particles(const struct sph_case *c)
         return c->external.np;
     const double dx = c->dx, dz = c->dz, lx = c->lx, lz = c->lz;
     const double per_cell = c->lattice == 2 ? 2 : 1;
-    /* the container: two layers round the box */
-    double n = 2 * (2 * along(lx, dx) + 2 * along(lz, dz));
+    const double tb = tan(c->slope_deg * PI / 180);
+    const int beach = c->geometry == GEOM_BEACH;
+    double n = container(c, beach ? round(c->flat_length / dx) : 0, tb);
     for (size_t i = 0; i < c->walls.n; i++)
-        n += 2 * along(c->walls.v[i].ztop, dz);
+        n += 2 * span(c->walls.v[i].x * tb, c->walls.v[i].ztop, dz);
     for (size_t i = 0; i < c->gates.n; i++)
-        n += 2 * along(c->gates.v[i].zmax - c->gates.v[i].zmin, dz);
+        n += 2 * span(c->gates.v[i].zmin, c->gates.v[i].zmax, dz);
     for (size_t i = 0; i < c->obstacles.n; i++) {
         const struct case_obstacle *o = &c->obstacles.v[i];
-        const double k = o->ndens > 0 ? o->ndens : 1;
-        const double ox = along(o->xmax - o->xmin, dx / k), oz = along(o->zmax - o->zmin, dz / k);
-        n += o->shape == OBST_RECT && o->kind == 1 ? ox * oz : 4 * (ox + oz);
-        if (o->shape != OBST_RECT) /* a trapezoid: its outline within the box */
-            n += 4 * (along(lx, dx) + along(lz, dz));
+        if (o->shape == OBST_RECT) {
+            const double k = o->ndens > 0 ? o->ndens : 1;
+            const double ox = span(o->xmin, o->xmax, dx / k), oz = span(o->zmin, o->zmax, dz / k);
+            n += 2 * (o->kind == 1 ? ox * oz : 2 * (ox + oz));
+        } else { /* a trapezoid: its three faces on the dx grid, two layers */
+            for (int f = 0; f < 3; f++)
+                n += 2 * span(o->tx[f], o->tx[f + 1], dx);
+        }
     }
     for (size_t i = 0; i < c->wavemakers.n; i++)
-        n += 2 * along(c->wavemakers.v[i].zmax - c->wavemakers.v[i].zmin, dz);
+        n += 2 * span(c->wavemakers.v[i].zmin, c->wavemakers.v[i].zmax, dz);
     for (size_t i = 0; i < c->bodies.n; i++) { /* the outline, each corner twice */
         const struct case_body *b = &c->bodies.v[i];
         const double w = b->type == BODY_SQUARE ? b->xdim : b->antifer_bottom;
         const double h = b->type == BODY_SQUARE ? b->zdim : b->antifer_height;
-        n += 2 * (along(w, dx) + 1) + 2 * (along(h, dz) + 1);
+        n += 2 * span(0, w, dx) + 2 * span(0, h, dz);
     }
     if (c->has_wedge)
-        n += 2 * (along(c->wedge.length, c->wedge.dxw) + along(c->h_swl + c->wedge.big_delta, c->wedge.dzw) + 2);
-    /* regions may overlap: never more fluid than the box holds */
-    const double box = per_cell * along(lx, dx) * along(lz, dz);
-    if (c->geometry == GEOM_BEACH) {
-        double fluid = 0;
+        n += 2 * (span(0, c->wedge.length, c->wedge.dxw) + span(0, c->wedge.height, c->wedge.dzw) +
+                  span(0, c->h_swl + c->wedge.big_delta, c->wedge.dzw));
+    /* regions may overlap: never more fluid than the box holds, unless a
+     * region reaches outside it */
+    const double box = per_cell * span(0, lx, dx) * span(0, lz, dz);
+    double fluid = 0;
+    if (beach) {
         if (c->fill_flat == 1)
-            fluid += region(c, &c->beach_flat);
+            fluid += region(c, &c->beach_flat, 0);
         if (c->fill_slope == 1)
-            fluid += region(c, &c->beach_slope);
+            fluid += region(c, &c->beach_slope, tb);
         if (c->add_wave == 1)
-            fluid += 2 * along(c->wave.xmax - c->wave.xmin, dx);
-        n += fluid < box ? fluid : box;
+            fluid += 2 * span(c->wave.xmin, c->wave.xmax, dx);
     } else if (c->initial == INIT_FILL) {
-        double fluid = 0;
-        for (size_t i = 0; i < c->fills.n; i++)
-            fluid += region(c, &c->fills.v[i]);
-        n += fluid < box ? fluid : box;
+        int inside = 1;
+        for (size_t i = 0; i < c->fills.n; i++) {
+            const struct case_fill *f = &c->fills.v[i];
+            fluid += region(c, f, tb);
+            inside = inside && f->xmin >= 0 && f->xmax <= lx && tb >= 0;
+        }
+        if (inside && fluid > box)
+            fluid = box;
     } else if (c->initial == INIT_SET) {
-        n += (double)c->set_particles.n;
+        fluid = (double)c->set_particles.n;
     } else {
         const double r = c->drop.radius;
-        n += per_cell * (PI * r * r / (dx * dz) + 2 * PI * r / (dx < dz ? dx : dz) + 1);
+        fluid = per_cell * (PI * r * r / (dx * dz) + 2 * PI * r / (dx < dz ? dx : dz) + 1);
     }
-    return n;
+    return n + fluid;
 }
 
 enum sph_status gen_check_size(const struct sph_case *c, const char *outdir, struct sph_err *err)

@@ -29,6 +29,8 @@
 #include "case_legacy.h"
 #include "case_yaml.h"
 #include "fileio.h"
+#include "gen.h"
+#include "gen_output.h"
 #include "io_dt.h"
 #include "io_energy.h"
 #include "io_h5.h"
@@ -149,6 +151,39 @@ static void fuzz_case_legacy(const char *text, size_t len)
 }
 
 static void fuzz_case_yaml(const char *text, size_t len) { fuzz_case(text, len, case_read_yaml); }
+
+/* The generator on a Case file: whatever gets past the size check must
+ * generate within the memory that check allowed (a small limit here, so
+ * that an estimate that is too low shows as an out-of-memory), and the
+ * files must be made (in memory: nothing is written). */
+static void fuzz_gen(const char *text, size_t len)
+{
+    static int init;
+    if (!init) {
+        setenv("SPH_MEMORY_LIMIT", "48M", 1);
+        init = 1;
+    }
+    struct sph_case c;
+    struct sph_err err;
+    case_init(&c);
+    if (checked(case_read_legacy(text, len, NAME, &c, NULL, NULL, &err), &err) ||
+        c.geometry == GEOM_EXTERNAL || checked(gen_check_size(&c, "/tmp", &err), &err)) {
+        case_free(&c);
+        return;
+    }
+    for (size_t i = 0; i < c.wavemakers.n; i++) /* no motion file is read here */
+        c.wavemakers.v[i].x_start_file = 0.1f;
+    struct gen g;
+    if (!checked(gen_run(&g, &c, &err), &err)) {
+        gen_check_result(&g, NULL, &err);
+        struct outset set;
+        memset(&set, 0, sizeof set);
+        checked(gen_outputs(&g, &set, &err), &err);
+        outset_free(&set);
+    }
+    gen_free(&g);
+    case_free(&c);
+}
 
 /* ---- run files */
 
@@ -510,6 +545,7 @@ struct fuzz_reader {
 static const struct fuzz_reader readers[] = {
     {"case_legacy", fuzz_case_legacy},
     {"case_yaml", fuzz_case_yaml},
+    {"gen", fuzz_gen},
     {"indat", fuzz_indat},
     {"part", fuzz_part},
     {"restart", fuzz_restart},

@@ -64,6 +64,9 @@ set_tests_properties(fuzz_seeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 
 set(fuzz_case_legacy 8192 "${SPH_CASES}/*/*.txt" "${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt"
     "${G}/*.txt" "${L}/cases/*/Case*.txt" "${L}/gen-synthetic/*/input.txt")
+set(fuzz_gen 8192 "${SPH_CASES}/*/*.txt" "${CMAKE_CURRENT_SOURCE_DIR}/data/*.txt"
+    "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/*.txt" "${L}/cases/*/Case*.txt"
+    "${L}/gen-synthetic/*/input.txt")
 set(fuzz_case_yaml 8192 "${SPH_CASES}/*/*.yaml" "${CMAKE_CURRENT_SOURCE_DIR}/data/yaml_bad")
 set(fuzz_indat 4096 "${G}/*/INDAT" "${L}/gen/*/INDAT" "${L}/runs/*/INDAT")
 set(fuzz_part 4096 "${G}/run/IPART" "${G}/run/PART_000?" "${L}/gen/Case1/IPART"
@@ -89,7 +92,7 @@ set(fuzz_paddle_motion 4096 "${SPH_CASES}/Case7/FocusWavePaddle.dat"
 # libhdf5 and the compression libraries it calls
 set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
-set(SPH_FUZZ_READERS case_legacy case_yaml indat part restart normals wavemaker gate obstacle
+set(SPH_FUZZ_READERS case_legacy gen case_yaml indat part restart normals wavemaker gate obstacle
     wedge bodies dt energy matlabin h5 resume ini_pos_vel paddle_motion)
 foreach(r IN LISTS SPH_FUZZ_READERS)
   add_executable(fuzz_${r} ${FZ}/fuzz_readers.c)
