@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ld_reader.h"
+#include "sph_array.h"
 
 void io_ini_pos_vel_free(struct sph_ini_pos_vel *e)
 {
@@ -13,23 +14,6 @@ void io_ini_pos_vel_free(struct sph_ini_pos_vel *e)
     free(e->u);
     free(e->w);
     memset(e, 0, sizeof *e);
-}
-
-static enum sph_status grow(struct sph_ini_pos_vel *e, size_t cap)
-{
-    double *x = realloc(e->x, cap * sizeof *x);
-    if (x)
-        e->x = x;
-    double *z = realloc(e->z, cap * sizeof *z);
-    if (z)
-        e->z = z;
-    float *u = realloc(e->u, cap * sizeof *u);
-    if (u)
-        e->u = u;
-    float *w = realloc(e->w, cap * sizeof *w);
-    if (w)
-        e->w = w;
-    return x && z && u && w ? SPH_OK : SPH_EFAIL;
 }
 
 enum sph_status io_ini_pos_vel_read(const char *text, size_t len, const char *name,
@@ -68,7 +52,8 @@ enum sph_status io_ini_pos_vel_read(const char *text, size_t len, const char *na
         }
         if ((size_t)n == cap) {
             cap = cap ? 2 * cap : 1024;
-            if (grow(e, cap)) {
+            if (SPH_RESIZE(e->x, cap) || SPH_RESIZE(e->z, cap) || SPH_RESIZE(e->u, cap) ||
+                SPH_RESIZE(e->w, cap)) {
                 st = sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
                 goto fail;
             }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ld_reader.h"
+#include "sph_array.h"
 
 void io_paddle_motion_free(struct sph_paddle_motion *m)
 {
@@ -27,16 +28,7 @@ enum sph_status io_paddle_motion_read(const char *text, size_t len, const char *
     while (!ld_at_eof(&r)) {
         if (m->n == cap) {
             cap = cap ? 2 * cap : 1024;
-            float *t = realloc(m->t, cap * sizeof *t);
-            if (t)
-                m->t = t;
-            float *x = realloc(m->x, cap * sizeof *x);
-            if (x)
-                m->x = x;
-            float *u = realloc(m->u, cap * sizeof *u);
-            if (u)
-                m->u = u;
-            if (!t || !x || !u) {
+            if (SPH_RESIZE(m->t, cap) || SPH_RESIZE(m->x, cap) || SPH_RESIZE(m->u, cap)) {
                 st = sph_fail(err, SPH_EFAIL, "%s: out of memory", name);
                 goto fail;
             }

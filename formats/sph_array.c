@@ -20,3 +20,14 @@ void *sph_array_push(void *v_addr, size_t *n, size_t *cap, size_t elem_size)
     memset(e, 0, elem_size);
     return e;
 }
+
+int sph_array_resize(void *v_addr, size_t cap, size_t elem_size)
+{
+    char *v;
+    memcpy(&v, v_addr, sizeof v);
+    char *p = realloc(v, (cap ? cap : 1) * elem_size);
+    if (!p)
+        return -1;
+    memcpy(v_addr, &p, sizeof p);
+    return 0;
+}

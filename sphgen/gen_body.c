@@ -15,7 +15,6 @@ struct walk {
     float cx, cz;   /* rotation centre */
     float xcg, zcg; /* centre of gravity, for the velocities */
     float angle;
-    int first;      /* first particle of the current side */
 };
 
 static int put(struct walk *w, float x, float z)
@@ -34,20 +33,30 @@ static int put(struct walk *w, float x, float z)
     return 0;
 }
 
-static void side_begin(struct walk *w) { w->first = (int)w->g->p.n + 1; }
-
-/* each side ends as a wall of its own: its first particle mirrors the
- * next, its last the previous (the legacy's fix-up after each side) */
-static void side_end(struct walk *w)
+/* One side of the outline: n steps of (sx, sz) from (*x, *z), a particle
+ * after each (only where x > *clip, when clip is given). The accumulators
+ * are single precision, as the legacy's; a step is added in double and
+ * rounded once, which for a float step is the float sum itself. Each side
+ * ends as a wall of its own: its first particle mirrors the next, its last
+ * the previous (the legacy's fix-up after each side). */
+static int side(struct walk *w, int n, float *x, float *z, double sx, double sz, const float *clip)
 {
     struct gen *g = w->g;
+    const int first = (int)g->p.n + 1;
+    for (int k = 0; k < n; k++) {
+        *x = (float)(*x + sx);
+        *z = (float)(*z + sz);
+        if ((!clip || *x > *clip) && put(w, *x, *z))
+            return -1;
+    }
     const int last = (int)g->p.n;
-    if (g->c->boundary != 1)
-        return;
-    if ((size_t)w->first <= g->p.n)
-        gen_link(g, w->first, w->first, w->first + 1);
-    if (last >= 1)
-        gen_link(g, last, last - 1, last);
+    if (g->c->boundary == 1) {
+        if ((size_t)first <= g->p.n)
+            gen_link(g, first, first, first + 1);
+        if (last >= 1)
+            gen_link(g, last, last - 1, last);
+    }
+    return 0;
 }
 
 static int square(struct gen *g, const struct case_body *b, struct gen_body_shape *s,
@@ -79,38 +88,17 @@ static int square(struct gen *g, const struct case_body *b, struct gen_body_shap
     if (z < zmin)
         z = zmin;
     z = (float)(z - dz);
-    side_begin(&w); /* up the left side */
-    for (int kk = ls; kk <= lf; kk++) {
-        z = (float)(z + dz);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* along the top */
+    const int rows = lf - ls + 1, cols = nf - ns + 1;
+    if (side(&w, rows, &x, &z, 0, dz, NULL)) /* up the left side */
+        return -1;
     x = (float)(x - dx);
-    for (int i = ns; i <= nf; i++) {
-        x = (float)(x + dx);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* down the right side */
+    if (side(&w, cols, &x, &z, dx, 0, NULL)) /* along the top */
+        return -1;
     z = (float)(z + dz);
-    for (int kk = ls; kk <= lf; kk++) {
-        z = (float)(z - dz);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* back along the bottom */
+    if (side(&w, rows, &x, &z, 0, -dz, NULL)) /* down the right side */
+        return -1;
     x = (float)(x + dx);
-    for (int i = ns; i <= nf; i++) {
-        x = (float)(x - dx);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    return 0;
+    return side(&w, cols, &x, &z, -dx, 0, NULL); /* back along the bottom */
 }
 
 static int antifer(struct gen *g, const struct case_body *b, struct gen_body_shape *s,
@@ -161,41 +149,19 @@ static int antifer(struct gen *g, const struct case_body *b, struct gen_body_sha
     struct walk w = {.g = g, .b = b, .cx = xmin, .cz = zmin, .xcg = k->xc, .zcg = k->zc,
                      .angle = s->angle};
     float x = (float)(nsb * dx - dxs), z = (float)((ls - 1) * dz);
-    side_begin(&w); /* up the left flank */
-    for (int kk = ls; kk <= lf; kk++) {
-        x = x + dxs;
-        z = (float)(z + dz);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* along the top */
+    const int rows = lf - ls + 1;
+    if (side(&w, rows, &x, &z, dxs, dz, NULL)) /* up the left flank */
+        return -1;
     x = (float)(x - dx);
-    for (int i = nst; i <= nft; i++) {
-        x = (float)(x + dx);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* down the right flank */
+    if (side(&w, nft - nst + 1, &x, &z, dx, 0, NULL)) /* along the top */
+        return -1;
     x = x - dxs;
     z = (float)(z + dz);
-    for (int kk = lf; kk >= ls; kk--) {
-        x = x + dxs;
-        z = (float)(z - dz);
-        if (put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    side_begin(&w); /* back along the bottom, short of the first corner */
+    if (side(&w, rows, &x, &z, dxs, -dz, NULL)) /* down the right flank */
+        return -1;
+    /* back along the bottom, short of the first corner */
     x = (float)(x + dx);
-    for (int i = nfb; i >= nsb; i--) {
-        x = (float)(x - dx);
-        if (x > xmin && put(&w, x, z))
-            return -1;
-    }
-    side_end(&w);
-    return 0;
+    return side(&w, nfb - nsb + 1, &x, &z, -dx, 0, &xmin);
 }
 
 int gen_body(struct gen *g, const struct case_body *b)

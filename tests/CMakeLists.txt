@@ -106,25 +106,14 @@ foreach(n 1 2 3 6)
 endforeach()
 # Case4 and Case8 have no legacy generator output: the counts of
 # GENERATOR_SPEC.md §5.14, the files of §6.1 and the values the spec quotes
-set(case4_files obstacle wavemaker gate Tsunami_Landslide.txt Benchmark_4_initialPositions.dat
-    Floating_Bodies.txt INDAT NORMALS.init IPART matlabin)
-set(case4_checks "Tsunami_Landslide.txt:1:           1" "Tsunami_Landslide.txt:2:  0.499999970    "
-    "Benchmark_4_initialPositions.dat:1:  0.8000000000E+01  0.2880000000E+01"
-    "NORMALS.init:317:  0.34727976E+00  -0.93776155E+00    317      0    316    318   0.89200001E+01   0.33199999E+01 ")
-set(case8_files obstacle wavemaker gate Tsunami_Landslide.txt Floating_Bodies.txt INDAT IPART matlabin)
-set(case8_checks "obstacle:7:   2.99999993E-02" "obstacle:9:   1.57079637    ")
-foreach(src legacy ours)
-  if(src STREQUAL legacy)
-    set(dir ${SPH_LEGACY_DIR}/cases)
-  else()
-    set(dir ${SPH_CASES})
-  endif()
-  sph_test(gen_counts_${src}_Case4 LABEL gen
-           COMMAND bash ${SCRIPTS}/gen_counts.sh $<TARGET_FILE:sphgen> ${dir}/Case4/Case4.txt
-                   6608 317 281 317 ${case4_files} -- ${case4_checks})
-  sph_test(gen_counts_${src}_Case8 LABEL gen
-           COMMAND bash ${SCRIPTS}/gen_counts.sh $<TARGET_FILE:sphgen> ${dir}/Case8/Case8.txt
-                   5583 1128 1054 1054 ${case8_files} -- ${case8_checks})
+# (tests/data/demo/CaseN.expect), from the legacy input and from ours
+foreach(n 4 8)
+  sph_test(gen_counts_legacy_Case${n} LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_hand.sh $<TARGET_FILE:sphgen>
+                   ${SPH_LEGACY_DIR}/cases/Case${n}/Case${n}.txt ${CMAKE_CURRENT_SOURCE_DIR}/data/demo/Case${n}.expect)
+  sph_test(gen_counts_ours_Case${n} LABEL gen
+           COMMAND bash ${SCRIPTS}/gen_hand.sh $<TARGET_FILE:sphgen>
+                   ${SPH_CASES}/Case${n}/Case${n}.txt ${CMAKE_CURRENT_SOURCE_DIR}/data/demo/Case${n}.expect)
 endforeach()
 # the generator's branches the demos miss, each worked out by hand
 # (tests/data/branches/*.expect), and each through YAML and back

@@ -12,6 +12,7 @@
 #   warns REGEX               sphgen's stderr matches REGEX
 set -u
 sphgen=$1 input=$2 expect=$3
+[ -f "$input" ] || { echo "SKIP: $input not found (set SPH_LEGACY_DIR)"; exit 77; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 if ! (cd "$work" && "$sphgen" -q "$input" > .stdout 2> .stderr); then
