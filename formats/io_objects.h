@@ -63,6 +63,11 @@ void io_wavemaker_write_block(struct strbuf *sb, const struct sph_wavemaker_file
  * wavemaker file holds only the first): the number of paddles, then each
  * paddle's block as in wavemaker, in input order */
 void io_wavemakers_write(struct strbuf *sb, const struct sph_wavemaker_file *w, size_t n);
+/* Reads "wavemakers": *w gets *n blocks (each with flag 1 and present),
+ * freed with io_wavemakers_free. */
+enum sph_status io_wavemakers_read(const char *text, size_t len, const char *name,
+                                   struct sph_wavemaker_file **w, size_t *n, struct sph_err *err);
+void io_wavemakers_free(struct sph_wavemaker_file *w, size_t n);
 enum sph_status io_wavemaker_read(const char *text, size_t len, const char *name,
                                   struct sph_wavemaker_file *w, struct sph_err *err);
 void io_wavemaker_free(struct sph_wavemaker_file *w);

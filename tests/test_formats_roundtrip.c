@@ -204,6 +204,25 @@ static void small_files(void)
     CHECK_STR(a.data, "           0\n");
     CHECK(io_wavemaker_read(a.data, a.len, "wavemaker", &nr2, &err) == SPH_OK && !nr2.present);
 
+    /* wavemakers: every paddle, each block as in wavemaker */
+    sb_clear(&a);
+    struct sph_wave_component wc2[2] = {{0.02f, 1.0f, 0.5f, 0.0f}, {0.01f, 0.7f, 0.0f, 1.0f}};
+    struct sph_wavemaker_file two[2] = {wf, {1, 1, 1, 419, 424, 0.05f, 0.02f, 0.0f, 0.0f, 0.04f, 2.0f,
+                                             "noPaddleFileName", 2, wc2}};
+    io_wavemakers_write(&a, two, 2);
+    struct sph_wavemaker_file *ws;
+    size_t nws;
+    CHECK(io_wavemakers_read(a.data, a.len, "wavemakers", &ws, &nws, &err) == SPH_OK);
+    CHECK(nws == 2 && ws[0].type == 2 && ws[1].first == 419 && ws[1].nfreq == 2 &&
+          ws[1].freq[1].t_initial == 1.0f);
+    sb_clear(&b);
+    io_wavemakers_write(&b, ws, nws);
+    CHECK_STR(b.data, a.data);
+    io_wavemakers_free(ws, nws);
+    /* a count the file does not hold */
+    CHECK(io_wavemakers_read("3\n", 2, "wavemakers", &ws, &nws, &err) == SPH_EINPUT && !ws && !nws);
+    CHECK(strstr(err.msg, "wavemakers:1: number of paddles: expected 3 paddle blocks, found 0") != NULL);
+
     sb_clear(&a);
     struct sph_body_block bb = {1, 3.6f, 2.16e-3f, 0.06f, 0.06f, 1000.0f, 1.0f, 0.2f, 2.41f, 0.19f, 0, 0, 10.0f, 546};
     struct sph_bodies_file bf = {1, 518, 1, &bb}, br;

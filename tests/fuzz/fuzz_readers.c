@@ -283,6 +283,18 @@ static void fuzz_wavemaker(const char *text, size_t len)
     io_wavemaker_free(&w);
 }
 
+static void fuzz_wavemakers(const char *text, size_t len)
+{
+    struct sph_wavemaker_file *w;
+    size_t n;
+    struct sph_err err;
+    if (!checked(io_wavemakers_read(text, len, NAME, &w, &n, &err), &err))
+        for (size_t i = 0; i < n; i++)
+            if (!w[i].present || (w[i].nfreq > 0 && !w[i].freq))
+                die("a paddle block read incompletely", NULL);
+    io_wavemakers_free(w, n);
+}
+
 static void fuzz_ini_pos_vel(const char *text, size_t len)
 {
     struct sph_ini_pos_vel e;
@@ -551,6 +563,7 @@ static const struct fuzz_reader readers[] = {
     {"restart", fuzz_restart},
     {"normals", fuzz_normals},
     {"wavemaker", fuzz_wavemaker},
+    {"wavemakers", fuzz_wavemakers},
     {"gate", fuzz_gate},
     {"obstacle", fuzz_obstacle},
     {"wedge", fuzz_wedge},

@@ -74,6 +74,7 @@ set(fuzz_part 4096 "${G}/run/IPART" "${G}/run/PART_000?" "${L}/gen/Case1/IPART"
 set(fuzz_restart 1024 "${G}/*/RESTART" "${L}/runs/*/RESTART")
 set(fuzz_normals 4096 "${G}/repulsive/NORMALS.init" "${L}/gen/*/NORMALS.init")
 set(fuzz_wavemaker 2048 "${G}/*/wavemaker" "${L}/gen/*/wavemaker")
+set(fuzz_wavemakers 4096 "${G}/*/wavemakers" "${G}/*/fort.66")
 set(fuzz_gate 2048 "${G}/*/gate" "${L}/gen/*/gate")
 set(fuzz_obstacle 2048 "${G}/*/obstacle" "${L}/gen/*/obstacle")
 set(fuzz_wedge 1024 "${G}/*/Tsunami_Landslide.txt" "${L}/gen/*/Tsunami_Landslide.txt")
@@ -92,7 +93,7 @@ set(fuzz_paddle_motion 4096 "${SPH_CASES}/Case7/FocusWavePaddle.dat"
 # libhdf5 and the compression libraries it calls
 set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
-set(SPH_FUZZ_READERS case_legacy gen case_yaml indat part restart normals wavemaker gate obstacle
+set(SPH_FUZZ_READERS case_legacy gen case_yaml indat part restart normals wavemaker wavemakers gate obstacle
     wedge bodies dt energy matlabin h5 resume ini_pos_vel paddle_motion)
 foreach(r IN LISTS SPH_FUZZ_READERS)
   add_executable(fuzz_${r} ${FZ}/fuzz_readers.c)

@@ -22,9 +22,11 @@ sed -e '1s/^0 /2 /' "$out/tiny.txt" > "$out/restart.txt"
 for c in tiny repulsive restart; do
     "$sphgen" -q -o "$out/$c" "$out/$c.txt" || die "sphgen $c"
 done
-for n in 1 2; do
+# Case3 has a paddle: its wavemakers file
+for n in 1 2 3; do
     "$sphgen" -q -o "$out/Case$n" "$cases/Case$n/Case$n.txt" || die "sphgen Case$n"
 done
+[ -f "$out/Case3/wavemakers" ] || die "no wavemakers for Case3's paddle"
 [ -f "$out/repulsive/NORMALS.init" ] || die "no NORMALS.init for repulsive boundaries"
 [ -f "$out/restart/RESTART" ] || die "no RESTART for start option 2"
 
