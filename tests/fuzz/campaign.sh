@@ -11,10 +11,11 @@
 # each with its own build directory; they share the queue. A harness runs
 # until it and its children have used CPU_SECONDS (1830 by default) of CPU
 # time (run_fuzz.sh, SPH_FUZZ_CPU_SECONDS), from its kept corpus, so a run
-# again later (TAG, e.g. .topup) continues it; the table sums a harness's
-# runs. State: $SPH_CAMPAIGN_DIR (default /tmp/fuzzcamp: queue, corpora,
-# artifacts) and $SPH_CAMPAIGN_LOGS (default /tmp/fuzzlogs: logs, CPU times,
-# campaign.txt, the journal of starts and ends).
+# again later (TAG, e.g. .topup, .topup2) continues it; the table sums a
+# harness's runs (untagged and .topup*). State: $SPH_CAMPAIGN_DIR (default
+# /tmp/fuzzcamp: queue, corpora, artifacts) and $SPH_CAMPAIGN_LOGS (default
+# /tmp/fuzzlogs: logs, CPU times, campaign.txt, the journal of starts and
+# ends).
 set -u
 dir=${SPH_CAMPAIGN_DIR:-/tmp/fuzzcamp} logs=${SPH_CAMPAIGN_LOGS:-/tmp/fuzzlogs}
 mkdir -p "$dir" "$logs"
@@ -52,8 +53,8 @@ table)
     cd "$logs" || exit 1
     for r in "$@"; do
         cpu=0 wall=0 ex=0 cov=- ft=- corp=- rss=0 runs=0 note=
-        for tag in "" .topup; do
-            log=$r$tag.log
+        for log in "$r.log" "$r".topup*.log; do
+            tag=${log#"$r"}; tag=${tag%.log}
             [ -f "$log" ] || continue
             runs=$((runs + 1))
             if [ -s "$r$tag.time" ]; then
