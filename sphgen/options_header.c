@@ -3,65 +3,24 @@
 #include <stdio.h>
 #include <string.h>
 
-struct named {
-    int value;
-    const char *name; /* suffix: SPH_<AXIS>_<name> */
-    const char *text;
-};
+#include "sph_axes.h"
 
-static const struct named kernels[] = {
-    {1, "GAUSSIAN", "Gaussian"},
-    {2, "QUADRATIC", "quadratic"},
-    {3, "CUBIC", "cubic spline"},
-    {5, "WENDLAND", "Wendland quintic"},
-};
-static const struct named integrators[] = {
-    {1, "PREDICTOR_CORRECTOR", "predictor-corrector"},
-    {2, "VERLET", "Verlet"},
-    {3, "SYMPLECTIC", "symplectic"},
-    {4, "BEEMAN", "Beeman"},
-};
-static const struct named filters[] = {
-    {0, "NONE", "none"},
-    {1, "SHEPARD", "Shepard"},
-    {2, "MLS", "moving least squares"},
-};
-static const struct named corrections[] = {
-    {0, "NONE", "none"},
-    {1, "KC", "kernel correction"},
-    {2, "KGC", "kernel gradient correction"},
-};
-static const struct named viscosities[] = {
-    {1, "ARTIFICIAL", "artificial (Monaghan)"},
-    {2, "LAMINAR", "laminar"},
-    {3, "LAMINAR_SPS", "laminar + sub-particle-scale turbulence"},
-};
-static const struct named eoss[] = {
-    {1, "TAIT", "Tait"},
-    {2, "IDEAL_GAS", "ideal gas"},
-    {3, "MORRIS", "Morris"},
-};
-static const struct named boundaries[] = {
-    {1, "REPULSIVE", "repulsive force (Monaghan & Kos)"},
-    {2, "DYNAMIC", "dynamic particles (Dalrymple & Knio)"},
-};
-static const struct named riemanns[] = {
-    {0, "NONE", "none"},
-    {1, "CONSERVATIVE", "conservative (Vila)"},
-    {2, "NONCONSERVATIVE", "non-conservative (Parshikov)"},
-};
-static const struct named limiters[] = {
-    {0, "NONE", "none"},
-    {1, "BETA_MINMOD", "beta-minmod"},
-};
-static const struct named precisions[] = {
-    {1, "SINGLE", "single (float)"},
-    {2, "DOUBLE", "double"},
-};
+/* the members of each axis, from sph_axes.h */
+static const struct sph_axis_member kernels[] = {SPH_KERNEL_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member integrators[] = {SPH_INTEGRATOR_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member filters[] = {SPH_DENSITY_FILTER_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member corrections[] = {
+    SPH_KERNEL_CORRECTION_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member viscosities[] = {SPH_VISCOSITY_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member eoss[] = {SPH_EOS_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member boundaries[] = {SPH_BOUNDARY_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member riemanns[] = {SPH_RIEMANN_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member limiters[] = {SPH_LIMITER_LIST(SPH_AXIS_MEMBER, _)};
+static const struct sph_axis_member precisions[] = {SPH_PRECISION_XZ_LIST(SPH_AXIS_MEMBER, _)};
 
 #define N_OF(a) (sizeof(a) / sizeof(a)[0])
 
-static void axis(struct strbuf *sb, const char *macro, const char *what, const struct named *v,
+static void axis(struct strbuf *sb, const char *macro, const char *what, const struct sph_axis_member *v,
                  size_t n, int value)
 {
     for (size_t i = 0; i < n; i++)

@@ -5,6 +5,7 @@ set(SPH_OPTIONS_HEADER "" CACHE FILEPATH
     "sph_options.h of a case: build sphsolve specialised to its options (compile-time constants)")
 
 set(SPH_SOLVER_SOURCES
+    options.c
     params.c
     load.c
     capacity.c
@@ -14,6 +15,7 @@ set(SPH_SOLVER_SOURCES
     interaction.c
     timestep.c
     boundary/dbc.c
+    objects/objects.c
     objects/gate.c
     filter/filter_shepard.c
     filter/filter_mls.c

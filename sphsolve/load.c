@@ -14,6 +14,8 @@
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
+#include "objects/objects.h"
+#include "options_table.h"
 #include "particles.h"
 #include "resume.h"
 
@@ -50,46 +52,31 @@ static int positive(double v) { return isfinite(v) && v > 0; }
 static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_indat *d,
                                    struct sph_err *err)
 {
-    if (d->i_kernel != 1 && d->i_kernel != 2 && d->i_kernel != 3 && d->i_kernel != 5)
-        return bad_int(x, "i_kernel", "1 (Gaussian), 2 (quadratic), 3 (cubic spline) or 5 (Wendland)",
-                       d->i_kernel, err);
-    if (d->i_algorithm != 1)
-        return bad_int(x, "i_algorithm",
-                       "1 (predictor-corrector; Verlet, symplectic and Beeman are not "
-                       "implemented yet)",
-                       d->i_algorithm, err);
-    if (d->i_densityFilter < 0 || d->i_densityFilter > 2)
-        return bad_int(x, "i_densityFilter", "0 (none), 1 (Shepard) or 2 (MLS)", d->i_densityFilter,
-                       err);
+    for (int a = 0; a < SPH_OPTION_NAXES; a++) {
+        const struct sph_option_axis *ax = &sph_option_axes[a];
+        const int v = *(const int *)((const char *)d + ax->indat_offset);
+        const struct sph_axis_member *m = sph_option_member((enum sph_option_axis_id)a, v);
+        if (m && m->solver)
+            continue;
+        char expected[256];
+        sph_option_expected((enum sph_option_axis_id)a, expected, sizeof expected);
+        if (!m)
+            return bad_int(x, ax->key, expected, v, err);
+        return sph_fail(err, SPH_EINPUT,
+                        "%s:%d: %s: expected %s, got '%d' (%s %s: not implemented yet)",
+                        x->path, x->lines[line_of(ax->key)], ax->key, expected, v, m->text,
+                        ax->what);
+    }
     if (d->i_densityFilter > 0 && d->ndt_FilterPerform < 1)
         return bad_int(x, "ndt_FilterPerform", "a filter period >= 1 step", d->ndt_FilterPerform,
                        err);
-    if (d->i_viscos != 1)
-        return bad_int(x, "i_viscos",
-                       "1 (artificial; laminar and SPS viscosity are not implemented yet)",
-                       d->i_viscos, err);
-    if (d->iBC != 2)
-        return bad_int(x, "iBC",
-                       "2 (dynamic boundaries; repulsive boundaries are not implemented yet)",
-                       d->iBC, err);
-    if (d->ndt_DBCPerform < 1)
+    if (d->iBC == 2 && d->ndt_DBCPerform < 1)
         return bad_int(x, "ndt_DBCPerform", "a correction period >= 1 step", d->ndt_DBCPerform, err);
     static const char *const per[3] = {"i_periodicOBs(1)", "i_periodicOBs(2)", "i_periodicOBs(3)"};
     for (int a = 0; a < 3; a++)
         if (d->i_periodicOBs[a] != 0)
             return bad_int(x, per[a], "0 (periodic boundaries are not implemented yet)",
                            d->i_periodicOBs[a], err);
-    if (d->i_EoS != 1)
-        return bad_int(x, "i_EoS", "1 (Tait; the ideal-gas and Morris equations are not "
-                                   "implemented yet)",
-                       d->i_EoS, err);
-    if (d->i_kernelcorrection != 0)
-        return bad_int(x, "i_kernelcorrection",
-                       "0 (kernel corrections are not implemented yet)", d->i_kernelcorrection,
-                       err);
-    if (d->iRiemannSolver != 0)
-        return bad_int(x, "iRiemannSolver", "0 (Riemann solvers are not implemented yet)",
-                       d->iRiemannSolver, err);
     if (d->i_vort != 0)
         return bad_int(x, "i_vort", "0 (vorticity output is not implemented yet)", d->i_vort, err);
     if (d->i_restartRun < 0 || d->i_restartRun > 3)
@@ -123,36 +110,40 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
 }
 
 #if SPH_SPECIALISED
+static enum sph_status specialised_mismatch(const struct indat_ctx *x, const char *key,
+                                            const char *macro, int built, int got,
+                                            struct sph_err *err)
+{
+    return sph_fail(err, SPH_EINPUT,
+                    "%s:%d: %s: this solver was specialised for %d (%s in its sph_options.h), "
+                    "the case has '%d'; run it with the generic sphsolve or rebuild (sphrun "
+                    "does both)",
+                    x->path, x->lines[line_of(key)], key, built, macro, got);
+}
+
 /* A solver specialised at compile time runs only cases with its options. */
 static enum sph_status check_specialised(const struct indat_ctx *x, const struct sph_indat *d,
                                          struct sph_err *err)
 {
+    for (int a = 0; a < SPH_OPTION_NAXES; a++) {
+        const struct sph_option_axis *ax = &sph_option_axes[a];
+        const int got = *(const int *)((const char *)d + ax->indat_offset);
+        const int built = *(const int *)((const char *)&sph_built_options + ax->option_offset);
+        if (got != built)
+            return specialised_mismatch(x, ax->key, ax->macro, built, got, err);
+    }
     const struct {
         const char *key, *macro;
         int built, got, applies;
     } o[] = {
-        {"i_kernel", "SPH_KERNEL", SPH_KERNEL, d->i_kernel, 1},
-        {"i_algorithm", "SPH_INTEGRATOR", SPH_INTEGRATOR, d->i_algorithm, 1},
-        {"i_densityFilter", "SPH_DENSITY_FILTER", SPH_DENSITY_FILTER, d->i_densityFilter, 1},
         {"ndt_FilterPerform", "SPH_FILTER_PERIOD", SPH_FILTER_PERIOD, d->ndt_FilterPerform,
          d->i_densityFilter > 0},
-        {"i_kernelcorrection", "SPH_KERNEL_CORRECTION", SPH_KERNEL_CORRECTION,
-         d->i_kernelcorrection, 1},
-        {"i_viscos", "SPH_VISCOSITY", SPH_VISCOSITY, d->i_viscos, 1},
-        {"i_EoS", "SPH_EOS", SPH_EOS, d->i_EoS, 1},
-        {"iBC", "SPH_BOUNDARY", SPH_BOUNDARY, d->iBC, 1},
         {"ndt_DBCPerform", "SPH_DBC_PERIOD", SPH_DBC_PERIOD, d->ndt_DBCPerform, d->iBC == 2},
-        {"iRiemannSolver", "SPH_RIEMANN", SPH_RIEMANN, d->iRiemannSolver, 1},
         {"i_periodicOBs(1)", "SPH_PERIODIC_X", SPH_PERIODIC_X, d->i_periodicOBs[0], 1},
     };
     for (size_t i = 0; i < sizeof o / sizeof o[0]; i++)
         if (o[i].applies && o[i].built != o[i].got)
-            return sph_fail(err, SPH_EINPUT,
-                            "%s:%d: %s: this solver was specialised for %d (%s in its "
-                            "sph_options.h), the case has '%d'; run it with the generic sphsolve "
-                            "or rebuild (sphrun does both)",
-                            x->path, x->lines[line_of(o[i].key)], o[i].key, o[i].built,
-                            o[i].macro, o[i].got);
+            return specialised_mismatch(x, o[i].key, o[i].macro, o[i].built, o[i].got, err);
     return SPH_OK;
 }
 #endif
@@ -160,16 +151,11 @@ static enum sph_status check_specialised(const struct indat_ctx *x, const struct
 static void take_indat(struct sph_run *run, const struct sph_indat *d)
 {
     struct sph_options *o = &run->opt;
-    o->kernel = d->i_kernel;
-    o->integrator = d->i_algorithm;
-    o->density_filter = d->i_densityFilter;
+    for (int a = 0; a < SPH_OPTION_NAXES; a++)
+        *(int *)((char *)o + sph_option_axes[a].option_offset) =
+            *(const int *)((const char *)d + sph_option_axes[a].indat_offset);
     o->filter_period = d->ndt_FilterPerform;
-    o->kernel_correction = d->i_kernelcorrection;
-    o->viscosity = d->i_viscos;
-    o->eos = d->i_EoS;
-    o->boundary = d->iBC;
     o->dbc_period = d->ndt_DBCPerform;
-    o->riemann = d->iRiemannSolver;
     o->periodic_x = d->i_periodicOBs[0] == 1;
     struct sph_params *k = &run->par;
     k->np = d->np;
@@ -238,7 +224,12 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
                               "%s:2: gate particles: expected a range within the moving "
                               "boundaries %d..%d, got '%d..%d'",
                               path, k->nbf + 1, k->nb, b->first, b->last);
-            run->gate = (struct sph_gate){1, b->first, b->last, b->vx, b->vz, b->t_start};
+            if (!st) {
+                const struct sph_object o = {
+                    .kind = OBJECT_GATE, .first = b->first, .last = b->last,
+                    .u.gate = {b->vx, b->vz, b->t_start}};
+                st = objects_add(run, &o, err);
+            }
         }
         io_gate_free(&g);
         free(text);
@@ -300,7 +291,6 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
     if (st)
         return st;
     k->nbfm = 0;
-    run->moving_objects = run->gate.on;
     return SPH_OK;
 out:
     free(path);
@@ -517,4 +507,5 @@ void run_free(struct sph_run *run)
     run->indat_text = NULL;
     particles_free(&run->p);
     cells_free(&run->cells);
+    objects_free(run);
 }

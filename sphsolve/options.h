@@ -2,30 +2,45 @@
  *
  * In the generic build it reads run->opt.name (options come from INDAT). In
  * a build specialised with -DSPH_OPTIONS_HEADER=/path/to/sph_options.h it is
- * the header's constant, so the compiler folds every branch on it. */
+ * the header's constant, so the compiler folds every branch on it.
+ *
+ * The axes, their values and which of them this solver implements come
+ * from one place, formats/sph_axes.h: the enums, the checks below and in
+ * load.c, the names in report.c and the dispatch switches are made from it. */
 #ifndef SPH_SOLVER_OPTIONS_H
 #define SPH_SOLVER_OPTIONS_H
 
-/* named values, as in the generated header */
-enum { KERNEL_GAUSSIAN = 1, KERNEL_QUADRATIC = 2, KERNEL_CUBIC = 3, KERNEL_WENDLAND = 5 };
-enum { INTEGRATOR_PREDICTOR_CORRECTOR = 1, INTEGRATOR_VERLET = 2, INTEGRATOR_SYMPLECTIC = 3,
-       INTEGRATOR_BEEMAN = 4 };
-enum { FILTER_NONE = 0, FILTER_SHEPARD = 1, FILTER_MLS = 2 };
-enum { VISCOSITY_ARTIFICIAL = 1, VISCOSITY_LAMINAR = 2, VISCOSITY_LAMINAR_SPS = 3 };
-enum { EOS_TAIT = 1, EOS_IDEAL_GAS = 2, EOS_MORRIS = 3 };
-enum { BOUNDARY_REPULSIVE = 1, BOUNDARY_DYNAMIC = 2 };
+#include "sph_axes.h"
+
+/* named values: <AXIS>_<NAME>, e.g. KERNEL_CUBIC, VISCOSITY_LAMINAR */
+#define SPH_OPTION_ENUM_(AXIS, NAME, name, value, text, SOLVER) AXIS##_##NAME = value,
+#define SPH_OPTION_ENUM(AXIS, field, indat, what, LIST) enum { LIST(SPH_OPTION_ENUM_, AXIS) };
+SPH_SOLVER_AXES(SPH_OPTION_ENUM)
+enum { FILTER_NONE = DENSITY_FILTER_NONE, FILTER_SHEPARD = DENSITY_FILTER_SHEPARD,
+       FILTER_MLS = DENSITY_FILTER_MLS };
+
+/* a case statement per member this solver implements, for dispatch:
+ *   switch (SPH_OPT(run, kernel)) { SPH_KERNEL_LIST(SPH_OPTION_CASE, do_kernel) }
+ * calls do_kernel(NAME, name) in each (SPH_OPTION_CASE_NO: the refused ones
+ * never reach a dispatch: load.c stops them) */
+#define SPH_OPTION_CASE_YES(DO, NAME, name, value) case value: DO(NAME, name) break;
+#define SPH_OPTION_CASE_NO(DO, NAME, name, value)
+#define SPH_OPTION_CASE(DO, NAME, name, value, text, SOLVER)                                      \
+    SPH_OPTION_CASE_##SOLVER(DO, NAME, name, value)
+
+/* DO(NAME, name) for each member this solver implements, e.g. to define
+ * a function per kernel: SPH_KERNEL_LIST(SPH_OPTION_EACH, DEFINE_PASS) */
+#define SPH_OPTION_EACH_YES(DO, NAME, name) DO(NAME, name)
+#define SPH_OPTION_EACH_NO(DO, NAME, name)
+#define SPH_OPTION_EACH(DO, NAME, name, value, text, SOLVER)                                      \
+    SPH_OPTION_EACH_##SOLVER(DO, NAME, name)
 
 struct sph_options {
-    int kernel;
-    int integrator;
-    int density_filter;
+#define SPH_OPTION_FIELD(AXIS, field, indat, what, LIST) int field;
+    SPH_SOLVER_AXES(SPH_OPTION_FIELD)
+#undef SPH_OPTION_FIELD
     int filter_period;
-    int kernel_correction;
-    int viscosity;
-    int eos;
-    int boundary;
     int dbc_period;
-    int riemann;
     int periodic_x;
 };
 
@@ -35,40 +50,26 @@ struct sph_options {
 #error "sph_options.h: written by an sphgen this solver does not know (SPH_OPTIONS_VERSION)"
 #endif
 /* what this solver implements; a header asking for more stops the build */
-#if SPH_KERNEL != 1 && SPH_KERNEL != 2 && SPH_KERNEL != 3 && SPH_KERNEL != 5
-#error "sph_options.h: SPH_KERNEL is not a kernel this solver has"
-#endif
-#if SPH_INTEGRATOR != SPH_INTEGRATOR_PREDICTOR_CORRECTOR
-#error "sph_options.h: only the predictor-corrector integrator is implemented"
-#endif
-#if SPH_VISCOSITY != SPH_VISCOSITY_ARTIFICIAL
-#error "sph_options.h: only artificial viscosity is implemented"
-#endif
-#if SPH_EOS != SPH_EOS_TAIT
-#error "sph_options.h: only the Tait equation of state is implemented"
-#endif
-#if SPH_BOUNDARY != SPH_BOUNDARY_DYNAMIC
-#error "sph_options.h: only dynamic boundaries are implemented"
-#endif
-#if SPH_KERNEL_CORRECTION != SPH_KERNEL_CORRECTION_NONE || SPH_RIEMANN != SPH_RIEMANN_NONE
-#error "sph_options.h: kernel corrections and Riemann solvers are not implemented"
-#endif
+#define SPH_OPTION_ASSERT(AXIS, field, indat, what, LIST)                                         \
+    _Static_assert(SPH_AXIS_IMPLEMENTS(LIST, SPH_##AXIS),                                         \
+                   "sph_options.h: SPH_" #AXIS " (" what                                          \
+                   "): a value this solver does not implement");
+SPH_SOLVER_AXES(SPH_OPTION_ASSERT)
+#undef SPH_OPTION_ASSERT
 #if SPH_PERIODIC_X || SPH_PERIODIC_Y || SPH_PERIODIC_Z
 #error "sph_options.h: periodic boundaries are not implemented"
 #endif
 #define SPH_SPECIALISED 1
-#define SPH_OPT_kernel SPH_KERNEL
-#define SPH_OPT_integrator SPH_INTEGRATOR
-#define SPH_OPT_density_filter SPH_DENSITY_FILTER
-#define SPH_OPT_filter_period SPH_FILTER_PERIOD
-#define SPH_OPT_kernel_correction SPH_KERNEL_CORRECTION
-#define SPH_OPT_viscosity SPH_VISCOSITY
-#define SPH_OPT_eos SPH_EOS
-#define SPH_OPT_boundary SPH_BOUNDARY
-#define SPH_OPT_dbc_period SPH_DBC_PERIOD
-#define SPH_OPT_riemann SPH_RIEMANN
-#define SPH_OPT_periodic_x SPH_PERIODIC_X
-#define SPH_OPT(run, name) ((void)(run), SPH_OPT_##name)
+/* the header's values as a constant object: reads of it fold away */
+static const struct sph_options sph_built_options = {
+#define SPH_OPTION_BUILT(AXIS, field, indat, what, LIST) .field = SPH_##AXIS,
+    SPH_SOLVER_AXES(SPH_OPTION_BUILT)
+#undef SPH_OPTION_BUILT
+    .filter_period = SPH_FILTER_PERIOD,
+    .dbc_period = SPH_DBC_PERIOD,
+    .periodic_x = SPH_PERIODIC_X,
+};
+#define SPH_OPT(run, name) ((void)(run), sph_built_options.name)
 #else
 #define SPH_SPECIALISED 0
 #define SPH_OPT(run, name) ((run)->opt.name)

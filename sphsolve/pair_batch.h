@@ -7,8 +7,9 @@
  *  1. the costly, independent part of every pair over the whole batch: it
  *     reads the particle state, which the sweep does not change. First the
  *     particles' values are gathered pair by pair into consecutive arrays
- *     (1a), then the arithmetic (separation, square root, divisions,
- *     kernel, viscosity) runs vectorised over them (1b);
+ *     (1a), then the arithmetic runs vectorised over them: the kernel
+ *     pass (W and grad W: pair/pair_kernel.h) and the pair body's terms
+ *     (pressure, viscosity, rates: pair/pair_terms.h) (1b);
  *  2. the accumulation into both particles' sums, one pair after the other
  *     in the order the sweep found them.
  * Each sum therefore receives exactly the terms, in exactly the order, of a
@@ -19,7 +20,8 @@
 #include "sph_real.h"
 
 /* per pair: the inputs pass 1a gathers, and the terms pass 1b writes
- * for each of the two particles */
+ * for each of the two particles (pair/pair_terms.h: PAIR_INPUTS,
+ * PAIR_TERMS, checked there) */
 #define SPH_BATCH_INPUTS 8
 #define SPH_BATCH_TERMS 8
 
@@ -37,6 +39,7 @@ struct pair_batch {
     _Alignas(64) int j[SPH_BATCH_CAP + 8];
     _Alignas(64) sph_pos drx[SPH_BATCH_CAP + 8];
     _Alignas(64) sph_pos drz[SPH_BATCH_CAP + 8];
+    _Alignas(64) sph_real wab[SPH_BATCH_LD], frx[SPH_BATCH_LD], frz[SPH_BATCH_LD]; /* kernel pass */
     _Alignas(64) sph_real in[SPH_BATCH_INPUTS][SPH_BATCH_LD];
     _Alignas(64) sph_real ti[SPH_BATCH_TERMS][SPH_BATCH_LD];
     _Alignas(64) sph_real tj[SPH_BATCH_TERMS][SPH_BATCH_LD];

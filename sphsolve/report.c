@@ -5,6 +5,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "objects/objects.h"
+#include "options_table.h"
 #include "parallel.h"
 #include "sph_version.h"
 
@@ -13,22 +15,6 @@ static double wall_now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static const char *kernel_name(int k)
-{
-    switch (k) {
-    case KERNEL_GAUSSIAN: return "Gaussian";
-    case KERNEL_QUADRATIC: return "quadratic";
-    case KERNEL_CUBIC: return "cubic spline";
-    case KERNEL_WENDLAND: return "Wendland quintic";
-    }
-    return "?";
-}
-
-static const char *filter_name(int f)
-{
-    return f == FILTER_SHEPARD ? "Shepard" : f == FILTER_MLS ? "MLS" : "none";
 }
 
 void report_start(struct sph_run *run, const char *dir)
@@ -46,16 +32,25 @@ void report_start(struct sph_run *run, const char *dir)
     fprintf(o, "sphsolve %s (%s): %s\n", SPH_VERSION_STRING, SPH_GIT_REVISION, dir);
     fprintf(o, "  particles  np = %d: %d fixed boundary, %d moving boundary, %d fluid\n", k->np,
             k->nbf, k->nb - k->nbf, k->np - k->nb);
-    fprintf(o, "  physics    %s kernel, h = %.6g m; predictor-corrector; density filter %s",
-            kernel_name(run->opt.kernel), (double)k->h, filter_name(run->opt.density_filter));
-    if (run->opt.density_filter)
-        fprintf(o, " every %d steps", run->opt.filter_period);
-    fprintf(o, ";\n             artificial viscosity alpha = %.6g; Tait EoS, rho0 = %.6g kg/m^3, "
-               "gamma = %.6g, c0 = %.6g m/s;\n             dynamic boundaries",
-            (double)k->viscos_val, (double)k->rho0, (double)k->gamma, (double)k->cs0);
-    if (run->opt.dbc_period > 1)
-        fprintf(o, " (density correction every %d steps)", run->opt.dbc_period);
-    fprintf(o, "%s\n", run->gate.on ? "; moving gate" : "");
+    const struct sph_options *op = &run->opt;
+    fprintf(o, "  physics    %s kernel, h = %.6g m; %s; density filter %s",
+            sph_option_text(OPTION_AXIS_KERNEL, op->kernel), (double)k->h,
+            sph_option_text(OPTION_AXIS_INTEGRATOR, op->integrator),
+            op->density_filter == FILTER_MLS ? "MLS"
+                                             : sph_option_text(OPTION_AXIS_DENSITY_FILTER,
+                                                               op->density_filter));
+    if (op->density_filter)
+        fprintf(o, " every %d steps", op->filter_period);
+    fprintf(o, ";\n             %s viscosity, %.6g; %s EoS, rho0 = %.6g kg/m^3, "
+               "gamma = %.6g, c0 = %.6g m/s;\n             boundaries: %s",
+            sph_option_text(OPTION_AXIS_VISCOSITY, op->viscosity), (double)k->viscos_val,
+            sph_option_text(OPTION_AXIS_EOS, op->eos), (double)k->rho0, (double)k->gamma,
+            (double)k->cs0, sph_option_text(OPTION_AXIS_BOUNDARY, op->boundary));
+    if (op->boundary == BOUNDARY_DYNAMIC && op->dbc_period > 1)
+        fprintf(o, ", density correction every %d steps", op->dbc_period);
+    for (size_t i = 0; i < run->objects.n; i++)
+        fprintf(o, "; %s", objects_kind_words((enum sph_object_kind)run->objects.v[i].kind));
+    fputc('\n', o);
     fprintf(o, "  time       dt = %.6g s (%s), tmax = %.6g s, output every %.6g s%s\n",
             (double)run->dt, k->variable_dt ? "variable" : "fixed", (double)k->tmax,
             (double)k->out, run->resumed ? " (resumed)" : run->itime ? " (restart)" : "");

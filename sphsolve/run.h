@@ -61,8 +61,16 @@ struct sph_particles {
 };
 
 /* Particle fields the force sweep copies into cell-list order, where its
- * search gathers the pair inputs as it tests candidates (interaction.c). */
-enum { VIEW_U, VIEW_W, VIEW_RHO, VIEW_CS, VIEW_PR, VIEW_M, VIEW_TR, VIEW_FIELDS };
+ * search gathers the pair inputs as it tests candidates
+ * (pair/force_sweep.h; their values: pair/pair_terms.h VIEW_VALUE_*). A
+ * body keeps the first n of them that its inputs need. */
+#define SPH_VIEW_LIST(X) X(U) X(W) X(RHO) X(CS) X(PR) X(M) X(TR)
+enum {
+#define SPH_VIEW_ENUM(f) VIEW_##f,
+    SPH_VIEW_LIST(SPH_VIEW_ENUM)
+#undef SPH_VIEW_ENUM
+    VIEW_FIELDS
+};
 
 /* Square cells of side 2h; two lists per cell (boundary, fluid), each in
  * ascending particle order (compressed rows, rebuilt at every refresh). */
@@ -85,11 +93,23 @@ struct sph_cells {
     size_t list_cap[2];
 };
 
-/* Moving gate (file `gate`): particles first..last (1-based). */
+/* A moving object (objects/objects.h): boundary particles first..last
+ * (1-based, case order) and the state of its kind's motion. */
 struct sph_gate {
-    int on;
+    sph_real vx, vz, t_start; /* file `gate` */
+};
+
+struct sph_object {
+    int kind; /* enum sph_object_kind */
     int first, last;
-    sph_real vx, vz, t_start;
+    union {
+        struct sph_gate gate;
+    } u;
+};
+
+struct sph_objects {
+    struct sph_object *v;
+    size_t n, cap;
 };
 
 struct sph_dt_info {
@@ -110,7 +130,7 @@ struct sph_run {
     struct sph_params par;
     struct sph_particles p;
     struct sph_cells cells;
-    struct sph_gate gate;
+    struct sph_objects objects;
 
     /* domain */
     sph_real xmax_container, xmin_container, zmin_container;

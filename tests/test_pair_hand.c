@@ -37,14 +37,19 @@ int main(void)
     pair_acc_load(p, 0, &acc);
     sph_real in[PAIR_INPUTS], ti[PAIR_TERMS], tj[PAIR_TERMS];
     const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
-    pair_dynamic_gather(p, run.par.tensile, 0, 1, in, 1);
-    const sph_real vdt =
-        pair_dynamic_terms(&run.par, run.par.tensile, drx, drz, rr2, wab, frx, frz, in, ti, tj, 1);
+    const int tensile = run.par.tensile;
+    PAIR_GATHER(PAIR_DYNAMIC_INPUTS, p, 0, 1, in, 1);
+    const struct pair_geom g = {drx, drz, rr2, wab, frx, frz};
+    struct pair_io io = {in, ti, tj, 1};
+    const sph_real vdt = pair_dynamic_terms(&run.par, tensile, VISCOSITY_ARTIFICIAL, &g, &io);
     CHECK(vdt > 0);
     CHECK_NEAR(ti[TERM_AX_V], 0, 0); /* receding: no artificial viscosity */
-    pair_dynamic_add_i(&acc, ti, 1);
-    pair_dynamic_add_j(p, 1, tj, 1);
+    pair_acc_add_i(&acc, ti, 1);
     pair_acc_store(p, 0, &acc);
+    struct pair_acc aj;
+    pair_acc_load(p, 1, &aj);
+    pair_acc_add_j(&aj, tj, 1);
+    pair_acc_store(p, 1, &aj);
     printf("a_i = (%.4f, %.4f), a_j = (%.4f, %.4f)\n", (double)p->ax[0], (double)p->az[0],
            (double)p->ax[1], (double)p->az[1]);
     CHECK_NEAR(p->ax[0], 9.14e-2, 5e-5);

@@ -5,9 +5,9 @@
  * particles, so the default build's strips skip them.
  *
  * Before including, define FILTER_PAIR(run, i, j, drx, drz, wab) and
- * FILTER_SWEEP (the name prefix); this defines FILTER_SWEEP_<kernel> for
- * the four kernels and FILTER_SWEEP(run), which runs the case's. */
-#include "../kernel/kernel.h"
+ * FILTER_SWEEP (the name prefix); this defines FILTER_SWEEP(run). The
+ * kernel is chosen per batch (pair/pair_kernel.h). */
+#include "../pair/pair_kernel.h"
 #include "../pair_batch.h"
 
 #ifndef SPH_FILTER_BATCH_CTX
@@ -36,62 +36,32 @@ struct filter_ctx {
 #define FILTER_CAT2(a, b) a##b
 #define FILTER_CAT(a, b) FILTER_CAT2(a, b)
 
-#define FILTER_BATCH_FN(KFN)                                                                      \
-    static void FILTER_CAT(FILTER_SWEEP, FILTER_CAT(_batch_, KFN))(                               \
-        struct sph_run * run, struct filter_ctx * ctx, struct pair_batch * b)                     \
-    {                                                                                             \
-        (void)ctx;                                                                                \
-        const int n = b->n;                                                                       \
-        const sph_pos *x = run->p.x, *z = run->p.z;                                               \
-        const struct sph_params *k_ = &run->par;                                                  \
-        sph_real *wab = b->in[0];                                                                 \
-        for (int q = 0; q < n; q++) {                                                             \
-            b->drx[q] = x[b->i[q]] - x[b->j[q]];                                                  \
-            b->drz[q] = z[b->i[q]] - z[b->j[q]];                                                  \
-        }                                                                                         \
-        _Pragma("omp simd") for (int q = 0; q < n; q++)                                           \
-        {                                                                                         \
-            const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
-            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
-            sph_real w, fx, fz;                                                                   \
-            KFN(k_, rr2, drx, drz, &w, &fx, &fz);                                                 \
-            wab[q] = w;                                                                           \
-        }                                                                                         \
-        for (int q = 0; q < n; q++)                                                               \
-            FILTER_PAIR(run, b->i[q], b->j[q], b->drx[q], b->drz[q], wab[q]);                     \
-        b->n = 0;                                                                                 \
+/* runs and empties a batch: separations from the current positions, the
+ * kernel pass (its kernel chosen per batch), then the filter's pair body
+ * pair after pair in the order found */
+static void FILTER_CAT(FILTER_SWEEP, _batch)(struct sph_run *run, struct filter_ctx *ctx,
+                                             struct pair_batch *b)
+{
+    (void)ctx;
+    const int n = b->n;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    for (int q = 0; q < n; q++) {
+        b->drx[q] = x[b->i[q]] - x[b->j[q]];
+        b->drz[q] = z[b->i[q]] - z[b->j[q]];
     }
+    pair_kernel_pass(run, b);
+    for (int q = 0; q < n; q++)
+        FILTER_PAIR(run, b->i[q], b->j[q], b->drx[q], b->drz[q], b->wab[q]);
+    b->n = 0;
+}
 
 #define SWEEP_CTX_TYPE struct filter_ctx
 #define SWEEP_CTX_INIT(run, c) ((c)->batch.n = 0)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((void)0)
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
 #define SWEEP_FLUID_ONLY
-
-#define FILTER_KERNEL(KFN)                                                                        \
-    FILTER_BATCH_FN(KFN)
-FILTER_KERNEL(kernel_gaussian)
-FILTER_KERNEL(kernel_quadratic)
-FILTER_KERNEL(kernel_cubic)
-FILTER_KERNEL(kernel_wendland)
-
-#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _gaussian)
-#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_gaussian)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_BATCH
-#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _quadratic)
-#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_quadratic)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_BATCH
-#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _cubic)
-#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_cubic)
-#include "../sweep.h"
-#undef SWEEP_NAME
-#undef SWEEP_BATCH
-#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _wendland)
-#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch_kernel_wendland)
+#define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _sweep)
+#define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch)
 #include "../sweep.h"
 #undef SWEEP_NAME
 #undef SWEEP_BATCH
@@ -100,24 +70,9 @@ static void FILTER_SWEEP(struct sph_run *run)
 {
     struct filter_ctx ctx;
     ctx.batch.n = 0;
-    switch (SPH_OPT(run, kernel)) {
-    case KERNEL_GAUSSIAN:
-        FILTER_CAT(FILTER_SWEEP, _gaussian)(run, &ctx);
-        break;
-    case KERNEL_QUADRATIC:
-        FILTER_CAT(FILTER_SWEEP, _quadratic)(run, &ctx);
-        break;
-    case KERNEL_CUBIC:
-        FILTER_CAT(FILTER_SWEEP, _cubic)(run, &ctx);
-        break;
-    default:
-        FILTER_CAT(FILTER_SWEEP, _wendland)(run, &ctx);
-        break;
-    }
+    FILTER_CAT(FILTER_SWEEP, _sweep)(run, &ctx);
 }
 
-#undef FILTER_KERNEL
-#undef FILTER_BATCH_FN
 #undef SWEEP_CTX_TYPE
 #undef SWEEP_CTX_INIT
 #undef SWEEP_CTX_MERGE

@@ -5,11 +5,11 @@
  * leaves min(dt_predictor, dt_corrector) for the next step. */
 #include "integrator.h"
 
-#include "../boundary/dbc.h"
+#include "../boundary/boundary.h"
 #include "../cells.h"
 #include "../eos/eos.h"
 #include "../interaction.h"
-#include "../objects/gate.h"
+#include "../objects/objects.h"
 #include "../parallel.h"
 #include "../timestep.h"
 #include "rates.h"
@@ -35,6 +35,38 @@ static inline void half_step_motion(struct sph_run *run, size_t i, sph_real dt2)
     p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
 }
 
+/* the stage rules: a half step from the saved state, and the final
+ * extrapolation y = 2 y_half - y_0 */
+static sph_real half_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
+{
+    (void)dt;
+    return p->rhoo[i] + dt2 * p->ar[i];
+}
+
+static sph_real half_te(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
+{
+    (void)dt;
+    return p->teo[i] + dt2 * p->ate[i];
+}
+
+static sph_real final_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
+{
+    (void)dt;
+    (void)dt2;
+    return R(2.0) * p->rho[i] - p->rhoo[i];
+}
+
+static sph_real final_te(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
+{
+    (void)dt;
+    (void)dt2;
+    return R(2.0) * p->te[i] - p->teo[i];
+}
+
+static const struct boundary_stage_rule predict = {1, 1, half_rho, half_te};
+static const struct boundary_stage_rule correct_half = {0, 0, half_rho, half_te};
+static const struct boundary_stage_rule correct_final = {0, 1, final_rho, final_te};
+
 static inline void save_state(struct sph_particles *p, size_t i)
 {
     p->xo[i] = p->x[i];
@@ -58,8 +90,9 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     if (run->par.variable_dt)
         run->ddt_p = timestep_variable(run);
     /* Each fluid particle's updates depend on itself only, and the
-     * boundary updates (dbc.c) on boundary particles only: one pass over
-     * the fluid per stage, in the order of the legacy's separate loops. */
+     * boundary updates (boundary_stage) on boundary particles only: one
+     * pass over the fluid per stage, in the order of the legacy's separate
+     * loops. */
     SPH_PARALLEL_FOR
     for (size_t i = first; i < nb; i++)
         save_state(p, i);
@@ -72,7 +105,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         eos_particle(run, i);
         half_step_motion(run, i, dt2);
     }
-    dbc_predict(run, dt2);
+    boundary_stage(run, &predict, run->dt, dt2);
 
     /* corrector */
     if ((st = rates(run, err)))
@@ -96,8 +129,8 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         p->u[i] = R(2.0) * p->u[i] - p->uo[i];
         p->w[i] = R(2.0) * p->w[i] - p->wo[i];
     }
-    dbc_correct_half(run, dt2);
-    dbc_correct_final(run);
-    gate_move(run);
+    boundary_stage(run, &correct_half, run->dt, dt2);
+    boundary_stage(run, &correct_final, run->dt, dt2);
+    objects_move(run);
     return SPH_OK;
 }

@@ -1,7 +1,7 @@
-/* Kernels: one header per kernel, each with <name>_init (constants, in the
- * legacy order) and <name> (W and grad W for one pair), and this selector.
- * KERNEL_DISPATCH expands a statement once per kernel, so a caller can
- * instantiate its pair loop for each kernel and branch once, outside it. */
+/* Kernels: one header per kernel, each with kernel_<name>_init (constants,
+ * in the legacy order) and kernel_<name> (W and grad W for one pair), and
+ * this selector. The kernels are the members of SPH_KERNEL_LIST
+ * (sph_axes.h); a dispatch is a switch made from that list. */
 #ifndef SPH_KERNEL_H
 #define SPH_KERNEL_H
 
@@ -14,20 +14,11 @@
  * kernel. */
 static inline int kernel_init(struct sph_params *k, int kernel, sph_real pi)
 {
+#define KERNEL_INIT(NAME, name) kernel_##name##_init(k, pi); return 0;
     switch (kernel) {
-    case KERNEL_GAUSSIAN:
-        kernel_gaussian_init(k, pi);
-        return 0;
-    case KERNEL_QUADRATIC:
-        kernel_quadratic_init(k, pi);
-        return 0;
-    case KERNEL_CUBIC:
-        kernel_cubic_init(k, pi);
-        return 0;
-    case KERNEL_WENDLAND:
-        kernel_wendland_init(k, pi);
-        return 0;
+        SPH_KERNEL_LIST(SPH_OPTION_CASE, KERNEL_INIT)
     }
+#undef KERNEL_INIT
     return -1;
 }
 
@@ -36,20 +27,13 @@ static inline int kernel_init(struct sph_params *k, int kernel, sph_real pi)
 static inline void kernel_eval(const struct sph_params *k, int kernel, sph_real rr2, sph_pos drx,
                                sph_pos drz, sph_real *wab, sph_real *frx, sph_real *frz)
 {
+#define KERNEL_EVAL(NAME, name) kernel_##name(k, rr2, drx, drz, wab, frx, frz);
     switch (kernel) {
-    case KERNEL_GAUSSIAN:
-        kernel_gaussian(k, rr2, drx, drz, wab, frx, frz);
-        break;
-    case KERNEL_QUADRATIC:
-        kernel_quadratic(k, rr2, drx, drz, wab, frx, frz);
-        break;
-    case KERNEL_CUBIC:
-        kernel_cubic(k, rr2, drx, drz, wab, frx, frz);
-        break;
+        SPH_KERNEL_LIST(SPH_OPTION_CASE, KERNEL_EVAL)
     default:
-        kernel_wendland(k, rr2, drx, drz, wab, frx, frz);
-        break;
+        *wab = *frx = *frz = R(0.0);
     }
+#undef KERNEL_EVAL
 }
 
 #endif

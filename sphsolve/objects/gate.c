@@ -1,12 +1,12 @@
 #include "gate.h"
 
-void gate_move(struct sph_run *run)
+void gate_move(struct sph_run *run, struct sph_object *o)
 {
-    const struct sph_gate *g = &run->gate;
-    if (!g->on || !(run->time >= g->t_start))
+    const struct sph_gate *g = &o->u.gate;
+    if (!(run->time >= g->t_start))
         return;
     struct sph_particles *p = &run->p;
-    for (int k = g->first; k <= g->last; k++) {
+    for (int k = o->first; k <= o->last; k++) {
         size_t i = (size_t)p->slot[k - 1];
         p->x[i] = p->x[i] + g->vx * run->dt;
         sph_pos z = p->z[i] + g->vz * run->dt;

@@ -6,6 +6,6 @@
 
 #include "../run.h"
 
-void gate_move(struct sph_run *run);
+void gate_move(struct sph_run *run, struct sph_object *o);
 
 #endif

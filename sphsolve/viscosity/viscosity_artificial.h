@@ -1,20 +1,41 @@
 /* Artificial viscosity (Monaghan 1992): for approaching pairs
  * Pi = -alpha cbar mu / rhobar with mu = h (v.r)/(r^2 + eta^2); 0 for
- * receding pairs (SOLVER_SPEC.md §4.5). Returns Pi; the pair code applies it
- * to the momentum and energy equations. */
+ * receding pairs (SOLVER_SPEC.md §4.5). It enters the momentum equation as
+ * -m_j Pi grad_i W (its own accumulation, after the pressure term) and the
+ * energy equation as 1/2 Pi v_ij . grad_i W. */
 #ifndef SPH_VISCOSITY_ARTIFICIAL_H
 #define SPH_VISCOSITY_ARTIFICIAL_H
 
-#include "../run.h"
+#include "../pair/pair_terms.h"
 
 SPH_PAIR_FN sph_real viscosity_artificial(const struct sph_params *k, sph_real dot,
-                                            sph_real rr2, sph_real cbar, sph_real robar)
+                                          sph_real rr2, sph_real cbar, sph_real robar)
 {
     /* evaluated for every pair, then selected: the pair pass is vectorised
      * and a branch would stop it */
     const sph_real amubar = k->h * dot / (rr2 + k->eta2);
     const sph_real pi = -(k->viscos_val * cbar * amubar / robar);
     return dot <= R(0.0) ? pi : R(0.0);
+}
+
+/* the viscosity axis' term: writes the viscous accelerations, returns the
+ * viscous work of i and j */
+SPH_PAIR_FN struct pair_work viscosity_artificial_term(const struct sph_params *k,
+                                                       const struct pair_geom *g,
+                                                       struct pair_io *c)
+{
+    const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
+    const sph_real robar = R(0.5) * PAIR_IN(c, RHO_SUM);
+    const sph_real cbar = R(0.5) * PAIR_IN(c, CS_SUM);
+    const sph_real dot = (sph_real)(g->drx * dux + g->drz * duz);
+    const sph_real pi_visc = viscosity_artificial(k, dot, g->rr2, cbar, robar);
+    const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
+    PAIR_TI(c, AX_V) = mj * pi_visc * g->frx;
+    PAIR_TI(c, AZ_V) = mj * pi_visc * g->frz;
+    PAIR_TJ(c, AX_V) = mi * pi_visc * g->frx;
+    PAIR_TJ(c, AZ_V) = mi * pi_visc * g->frz;
+    const sph_real work = R(0.5) * pi_visc * (g->frx * dux + g->frz * duz);
+    return (struct pair_work){work, work};
 }
 
 #endif

@@ -1,0 +1,32 @@
+/* Moving objects: the boundary particles whose motion is prescribed (the
+ * gate; later the wavemaker paddles and the sliding wedge) or computed
+ * (floating bodies). A run holds a list of them; each kind is a row of
+ * SPH_OBJECT_KINDS with its own motion function <name>_move, so the
+ * integrators move every object with one call (objects_move) and a new
+ * kind adds a row and a file, touching no integrator. */
+#ifndef SPH_OBJECTS_H
+#define SPH_OBJECTS_H
+
+#include "../run.h"
+
+/* X(KIND, name, "words") */
+#define SPH_OBJECT_KINDS(X) X(GATE, gate, "moving gate")
+
+enum sph_object_kind {
+#define SPH_OBJECT_ENUM(KIND, name, words) OBJECT_##KIND,
+    SPH_OBJECT_KINDS(SPH_OBJECT_ENUM)
+#undef SPH_OBJECT_ENUM
+    OBJECT_KINDS
+};
+
+/* Appends an object to the run's list (copied); SPH_EFAIL when out of
+ * memory. */
+enum sph_status objects_add(struct sph_run *run, const struct sph_object *o, struct sph_err *err);
+void objects_free(struct sph_run *run);
+/* Moves every object after a step, in list order (the order of the
+ * legacy's calls: the case's files in the order it reads them). */
+void objects_move(struct sph_run *run);
+/* "moving gate" */
+const char *objects_kind_words(enum sph_object_kind kind);
+
+#endif

@@ -1,0 +1,261 @@
+/* The force sweep of one pair body: the template every boundary treatment
+ * shares. Include it once per body after defining
+ *   FORCE_BODY     the body's name (dynamic, ...): defines force_sweep_<name>
+ *   FORCE_INPUTS   its input list: X(arg, INPUT, VIEW, how, when) (pair_terms.h)
+ *   FORCE_TERMS    its terms: sph_real FORCE_TERMS(k, tensile, viscosity, g, c),
+ *                  returning the pair's v.r/(r^2 + eta^2) for the time step
+ *
+ * What it makes, in the order a batch runs (pair_batch.h):
+ *  - the gather: on AVX-512 builds the search gathers the accepted pairs'
+ *    inputs as it tests the candidates, from copies of the fields in cell
+ *    list order (sph_cells.view); elsewhere a scalar gather after the
+ *    search (pair_search.h). Both are made from the input list, with the
+ *    same operations, so they gather the same values;
+ *  - the kernel pass (pair_kernel.h), one per kernel, chosen per batch;
+ *  - the terms pass, instantiated per (tensile, viscosity) and chosen per
+ *    batch, so no option is tested inside the pair loop;
+ *  - the accumulation, pair after pair in the order found (pair_terms.h);
+ *  - the sweep (sweep.h) around them, compiled once per body. */
+#include "../parallel.h"
+#include "../pair_search.h"
+#include "pair_kernel.h"
+#include "pair_terms.h"
+
+#define FORCE_CAT2(a, b) a##b
+#define FORCE_CAT(a, b) FORCE_CAT2(a, b)
+#define FORCE_FN(what) FORCE_CAT(FORCE_CAT(force_, what), FORCE_CAT(_, FORCE_BODY))
+
+#if SPH_SEARCH_AVX512 && !SPH_LEGACY_EXACT
+#define FORCE_GATHERING_SEARCH 1
+#else
+#define FORCE_GATHERING_SEARCH 0
+#endif
+
+/* an input formed with f_j needs the field in list order */
+#define FORCE_NEEDS_VIEW_SUB 1
+#define FORCE_NEEDS_VIEW_ADD 1
+#define FORCE_NEEDS_VIEW_J 1
+#define FORCE_NEEDS_VIEW_I 0
+
+/* copies the fields the gathering search reads into list order */
+static void FORCE_FN(views)(struct sph_run *run)
+{
+#if FORCE_GATHERING_SEARCH
+    const struct sph_particles *p = &run->p;
+    const struct sph_cells *c = &run->cells;
+    const int tensile = run->par.tensile;
+    (void)tensile;
+    for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
+        const int *list = c->list[kind];
+        sph_real *const *v = c->view[kind];
+        SPH_PARALLEL_FOR
+        for (int e = 0; e < c->start[kind][c->nct]; e++) {
+            const int j = list[e];
+            (void)j;
+#define FORCE_VIEW_COPY(a, name, view, how, when)                                                 \
+    if (FORCE_NEEDS_VIEW_##how && (when))                                                         \
+        v[VIEW_##view][e] = VIEW_VALUE_##view(p, j);
+            FORCE_INPUTS(FORCE_VIEW_COPY, _)
+#undef FORCE_VIEW_COPY
+        }
+    }
+#else
+    (void)run;
+#endif
+}
+
+/* how many VIEW fields (the first n) the cell lists must keep */
+static int FORCE_FN(nviews)(const struct sph_run *run)
+{
+    const int tensile = run->par.tensile;
+    int n = 0;
+    (void)tensile;
+#define FORCE_VIEW_COUNT(a, name, view, how, when)                                                \
+    if (FORCE_NEEDS_VIEW_##how && (when) && n < VIEW_##view + 1)                                  \
+        n = VIEW_##view + 1;
+    FORCE_INPUTS(FORCE_VIEW_COUNT, _)
+#undef FORCE_VIEW_COUNT
+    return FORCE_GATHERING_SEARCH ? n : 0;
+}
+
+#if FORCE_GATHERING_SEARCH
+/* The candidate test of pair_search.h, eight candidates at a time, that
+ * also forms the accepted pairs' separations and inputs (with the
+ * operations of the scalar gather) and compresses them into the batch:
+ * the candidates' fields are read as consecutive memory once, instead of
+ * pair by pair. Appends the pairs of i with entries [j0, j1) of the
+ * kind-k2 lists to b (room for j1 - j0 + SPH_SEARCH_SLACK entries);
+ * returns their number. */
+static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int i,
+                                   sph_pos xi, sph_pos zi, int tensile, struct pair_batch *b)
+{
+    const struct sph_cells *c = &run->cells;
+    const struct sph_particles *p = &run->p;
+    const sph_pos *cx = c->cx[k2], *cz = c->cz[k2];
+    const int *list = c->list[k2];
+    sph_real *const *v = c->view[k2];
+    const __m512d vxi = _mm512_set1_pd(xi), vzi = _mm512_set1_pd(zi);
+    const __m512d vlim = _mm512_set1_pd(run->par.fourh2), vmin = _mm512_set1_pd(1.e-18);
+    const __m256i vi = _mm256_set1_epi32(i);
+    (void)tensile;
+    (void)v;
+    /* per input: i's value, broadcast, and (in locals: the vector stores
+     * may alias anything, so pointers read through memory would be
+     * reloaded on every iteration) the batch column and the field read */
+#define FORCE_SETUP(a, name, view, how, when)                                                     \
+    const __m512d FORCE_CAT(vi_, name) = _mm512_set1_pd((when) ? VIEW_VALUE_##view(p, i) : 0);    \
+    sph_real *FORCE_CAT(col_, name) = b->in[IN_##name];                                           \
+    const sph_real *FORCE_CAT(src_, name) =                                                       \
+        FORCE_NEEDS_VIEW_##how && (when) ? v[VIEW_##view] : NULL;                                 \
+    (void)FORCE_CAT(src_, name);                                                                  \
+    (void)FORCE_CAT(vi_, name);
+    FORCE_INPUTS(FORCE_SETUP, _)
+#undef FORCE_SETUP
+    int *bj = b->j, *bi = b->i;
+    sph_pos *bdx = b->drx, *bdz = b->drz;
+    const int n0 = b->n;
+    int n = n0;
+/* the accepted lanes of x, stored from entry n of dst */
+#define PUT(dst, x) _mm512_storeu_pd((dst) + n, _mm512_maskz_compress_pd(m, x))
+#define FIELD(f) _mm512_maskz_loadu_pd(valid, (f) + jj)
+#define FORCE_PUT_SUB(name)                                                                       \
+    PUT(FORCE_CAT(col_, name), _mm512_sub_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
+#define FORCE_PUT_ADD(name)                                                                       \
+    PUT(FORCE_CAT(col_, name), _mm512_add_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
+#define FORCE_PUT_J(name) PUT(FORCE_CAT(col_, name), FIELD(FORCE_CAT(src_, name)))
+#define FORCE_PUT_I(name) _mm512_storeu_pd(FORCE_CAT(col_, name) + n, FORCE_CAT(vi_, name))
+#define FORCE_PUT(a, name, view, how, when)                                                       \
+    if (when)                                                                                     \
+        FORCE_PUT_##how(name);
+    for (int jj = j0; jj < j1; jj += 8) {
+        const int left = j1 - jj;
+        const __mmask8 valid = left >= 8 ? (__mmask8)0xff : (__mmask8)((1u << left) - 1);
+        const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(valid, cx + jj));
+        const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(valid, cz + jj));
+        const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
+        __mmask8 m = _mm512_mask_cmp_pd_mask(valid, r2, vlim, _CMP_LT_OQ);
+        m = _mm512_mask_cmp_pd_mask(m, r2, vmin, _CMP_GT_OQ);
+        if (!m)
+            continue;
+        const __m256i vj =
+            _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
+        _mm256_storeu_si256((__m256i *)(bj + n), vj);
+        _mm256_storeu_si256((__m256i *)(bi + n), vi);
+        PUT(bdx, dx);
+        PUT(bdz, dz);
+        FORCE_INPUTS(FORCE_PUT, _)
+        n += __builtin_popcount(m);
+    }
+#undef FORCE_PUT
+#undef FORCE_PUT_SUB
+#undef FORCE_PUT_ADD
+#undef FORCE_PUT_J
+#undef FORCE_PUT_I
+#undef PUT
+#undef FIELD
+    return n - n0;
+}
+#endif
+
+/* the terms pass (pass 1b after the kernel pass): the body's terms of
+ * every pair, vectorised; TENSILE and VISCOSITY are constants in each
+ * copy. Returns the running maximum of v.r/(r^2 + eta^2). */
+#define FORCE_TERMS_PASS(TENSILE, VISCOSITY)                                                      \
+    do {                                                                                          \
+        _Pragma("omp simd reduction(max : vdt)") for (int q = 0; q < n; q++)                      \
+        {                                                                                         \
+            const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
+            const struct pair_geom g = {drx, drz, (sph_real)(drx * drx + drz * drz), b->wab[q],   \
+                                        b->frx[q], b->frz[q]};                                    \
+            struct pair_io io = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};         \
+            vdt = r_max(FORCE_TERMS(k, TENSILE, VISCOSITY, &g, &io), vdt);                        \
+        }                                                                                         \
+    } while (0)
+
+static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b, sph_real vdt)
+{
+    const struct sph_params *k = &run->par;
+    const int n = b->n;
+#define FORCE_TERMS_CASE(NAME, name)                                                              \
+    if (k->tensile)                                                                               \
+        FORCE_TERMS_PASS(1, VISCOSITY_##NAME);                                                    \
+    else                                                                                          \
+        FORCE_TERMS_PASS(0, VISCOSITY_##NAME);
+    switch (SPH_OPT(run, viscosity)) {
+        SPH_VISCOSITY_LIST(SPH_OPTION_CASE, FORCE_TERMS_CASE)
+    }
+#undef FORCE_TERMS_CASE
+    return vdt;
+}
+
+/* the accumulation (pass 2): pair after pair; particle i's sums stay in
+ * registers while its consecutive pairs run */
+static void FORCE_FN(apply)(struct sph_run *run, const struct pair_batch *b)
+{
+    struct sph_particles *p = &run->p;
+    int cur = b->i[0];
+    struct pair_acc acc, aj;
+    pair_acc_load(p, cur, &acc);
+    for (int q = 0; q < b->n; q++) {
+        const int i = b->i[q], j = b->j[q];
+        if (i != cur) {
+            pair_acc_store(p, cur, &acc);
+            cur = i;
+            pair_acc_load(p, cur, &acc);
+        }
+        pair_acc_add_i(&acc, &b->ti[0][q], SPH_BATCH_LD);
+        pair_acc_load(p, j, &aj);
+        pair_acc_add_j(&aj, &b->tj[0][q], SPH_BATCH_LD);
+        pair_acc_store(p, j, &aj);
+    }
+    pair_acc_store(p, cur, &acc);
+}
+
+/* runs and empties a batch */
+static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct pair_batch *b)
+{
+    if (!FORCE_GATHERING_SEARCH) {
+        const sph_pos *x = run->p.x, *z = run->p.z;
+        const int tensile = run->par.tensile;
+        (void)tensile;
+        for (int q = 0; q < b->n; q++) {
+            const int i = b->i[q], j = b->j[q];
+            b->drx[q] = x[i] - x[j];
+            b->drz[q] = z[i] - z[j];
+            PAIR_GATHER(FORCE_INPUTS, &run->p, i, j, &b->in[0][q], SPH_BATCH_LD);
+        }
+    }
+    pair_kernel_pass(run, b);
+    ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
+    FORCE_FN(apply)(run, b);
+    b->n = 0;
+}
+
+#define SWEEP_NAME FORCE_FN(sweep)
+#define SWEEP_BATCH FORCE_FN(batch)
+#define SWEEP_CTX_TYPE struct force_ctx
+#define SWEEP_CTX_INIT(run, c) ((c)->visc_dt = 0, (c)->batch.n = 0)
+#define SWEEP_CTX_MERGE(run, ctx, c) ((ctx)->visc_dt = r_max((c)->visc_dt, (ctx)->visc_dt))
+#define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
+#if FORCE_GATHERING_SEARCH
+#define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
+    FORCE_FN(search)(run, k2, j0, j1, i, xi, zi, (run)->par.tensile, b)
+#endif
+#include "../sweep.h"
+#undef SWEEP_NAME
+#undef SWEEP_BATCH
+#undef SWEEP_CTX_TYPE
+#undef SWEEP_CTX_INIT
+#undef SWEEP_CTX_MERGE
+#undef SWEEP_BATCH_OF
+#undef SWEEP_SEARCH_RANGE
+
+#undef FORCE_TERMS_PASS
+#undef FORCE_GATHERING_SEARCH
+#undef FORCE_NEEDS_VIEW_SUB
+#undef FORCE_NEEDS_VIEW_ADD
+#undef FORCE_NEEDS_VIEW_J
+#undef FORCE_NEEDS_VIEW_I
+#undef FORCE_FN
+#undef FORCE_CAT
+#undef FORCE_CAT2

@@ -1,0 +1,38 @@
+/* The kernel pass of a batch (pair_batch.h): W and grad_i W of every pair
+ * from its separation, vectorised, into b->wab, b->frx, b->frz. One loop
+ * per kernel of SPH_KERNEL_LIST; the kernel is chosen once per batch, so
+ * the sweeps around it are compiled once, not once per kernel. */
+#ifndef SPH_PAIR_KERNEL_H
+#define SPH_PAIR_KERNEL_H
+
+#include "../kernel/kernel.h"
+#include "../pair_batch.h"
+
+#define PAIR_KERNEL_PASS(NAME, name)                                                              \
+    static inline void pair_kernel_pass_##name(const struct sph_params *k, struct pair_batch *b)  \
+    {                                                                                             \
+        const int n = b->n;                                                                       \
+        _Pragma("omp simd") for (int q = 0; q < n; q++)                                           \
+        {                                                                                         \
+            const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
+            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
+            sph_real w, fx, fz;                                                                   \
+            kernel_##name(k, rr2, drx, drz, &w, &fx, &fz);                                        \
+            b->wab[q] = w;                                                                        \
+            b->frx[q] = fx;                                                                       \
+            b->frz[q] = fz;                                                                       \
+        }                                                                                         \
+    }
+SPH_KERNEL_LIST(SPH_OPTION_EACH, PAIR_KERNEL_PASS)
+#undef PAIR_KERNEL_PASS
+
+static inline void pair_kernel_pass(const struct sph_run *run, struct pair_batch *b)
+{
+#define PAIR_KERNEL_CALL(NAME, name) pair_kernel_pass_##name(&run->par, b);
+    switch (SPH_OPT(run, kernel)) {
+        SPH_KERNEL_LIST(SPH_OPTION_CASE, PAIR_KERNEL_CALL)
+    }
+#undef PAIR_KERNEL_CALL
+}
+
+#endif

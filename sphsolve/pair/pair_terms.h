@@ -1,0 +1,167 @@
+/* The vocabulary of the pair interaction, shared by every pair body and
+ * every physics term (SOLVER_SPEC.md §4.4-4.8).
+ *
+ * A pair body (boundary/pair_<boundary>.h) is composed of per-axis terms,
+ * each with one signature per axis:
+ *   pressure   sph_real pressure_term(k, tensile, g, c)  -> P_i/rho_i^2 + P_j/rho_j^2 [+ R f^4]
+ *   viscosity  struct pair_work viscosity_<name>_term(k, g, c) -> its energy terms
+ *   boundary   the body itself (repulsive: the wall force)
+ *   rates      pair_rates_term(k, g, c, pressure work, viscous work): energy, continuity, XSPH
+ * where k is the run's constants, g the pair's geometry and kernel values,
+ * and c the pair's gathered inputs and its terms for both particles.
+ *
+ * The batch (pair_batch.h) runs a body in passes: the search finds the
+ * pairs and gathers the inputs listed here (PAIR_INPUT_LIST), the kernel
+ * pass forms W and grad W, the body's pass writes the terms (TERM_*), and
+ * the accumulation adds the terms to both particles' sums in the order of
+ * PAIR_TERM_LIST. A term writes only its own slots, so terms compose
+ * without knowing each other, and none knows whether a neighbour is a
+ * ghost copy (a periodic image, later a halo particle of another rank). */
+#ifndef SPH_PAIR_TERMS_H
+#define SPH_PAIR_TERMS_H
+
+#include "../pair_batch.h"
+#include "../run.h"
+
+/* Monaghan (2000) tensile correction: R_i = 0.01 P_i/rho_i^2 under
+ * positive pressure, 0.2 |P_i|/rho_i^2 under negative pressure */
+SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
+{
+    return p->p[i] > 0 ? R(0.01) * p->pr[i] : R(0.2) * r_fabs(p->pr[i]);
+}
+
+/* the value of each particle field of SPH_VIEW_LIST (run.h) */
+#define VIEW_VALUE_U(p, i) ((p)->u[i])
+#define VIEW_VALUE_W(p, i) ((p)->w[i])
+#define VIEW_VALUE_RHO(p, i) ((p)->rho[i])
+#define VIEW_VALUE_CS(p, i) ((p)->cs[i])
+#define VIEW_VALUE_PR(p, i) ((p)->pr[i])
+#define VIEW_VALUE_M(p, i) ((p)->m[i])
+#define VIEW_VALUE_TR(p, i) tensile_r(p, i)
+
+/* The inputs a pair's terms may read, gathered once per pair into the
+ * batch. Which of them a body reads, and how each is formed from the two
+ * particles' VIEW fields, its input list says:
+ *   X(arg, INPUT, VIEW field, how, when)
+ * how: SUB f_i - f_j, ADD f_i + f_j, I f_i, J f_j; when: an expression of
+ * the body's constants (tensile), 1 for always. */
+#define PAIR_INPUT_LIST(X)                                                                        \
+    X(DUX)     /* u_i - u_j */                                                                    \
+    X(DUZ)     /* w_i - w_j */                                                                    \
+    X(RHO_SUM) /* rho_i + rho_j */                                                                \
+    X(CS_SUM)  /* c_i + c_j */                                                                    \
+    X(PR_SUM)  /* P_i/rho_i^2 + P_j/rho_j^2 */                                                    \
+    X(TENSILE) /* R_i + R_j of the tensile correction */                                          \
+    X(MI)                                                                                         \
+    X(MJ)
+enum {
+#define PAIR_INPUT_ENUM(name) IN_##name,
+    PAIR_INPUT_LIST(PAIR_INPUT_ENUM)
+#undef PAIR_INPUT_ENUM
+    PAIR_INPUTS
+};
+#define PAIR_HOW_SUB(a, b) ((a) - (b))
+#define PAIR_HOW_ADD(a, b) ((a) + (b))
+#define PAIR_HOW_I(a, b) (a)
+#define PAIR_HOW_J(a, b) (b)
+
+/* The scalar gather of pair (i, j) into in[IN_* x stride] by a body's
+ * input list (the AVX-512 search of pair/force_sweep.h forms the same
+ * values, with the same operations); `tensile` must be in scope. */
+#define PAIR_GATHER_ONE_(a, name, view, how, when)                                                \
+    a.in[IN_##name * a.stride] =                                                                  \
+        (when) ? PAIR_HOW_##how(VIEW_VALUE_##view(a.p, a.i), VIEW_VALUE_##view(a.p, a.j)) : R(0.0);
+#define PAIR_GATHER(INPUTS, p_, i_, j_, in_, stride_)                                             \
+    do {                                                                                          \
+        const struct {                                                                            \
+            const struct sph_particles *p;                                                        \
+            int i, j;                                                                             \
+            sph_real *in;                                                                         \
+            int stride;                                                                           \
+        } g_ = {p_, i_, j_, in_, stride_};                                                        \
+        INPUTS(PAIR_GATHER_ONE_, g_)                                                              \
+    } while (0)
+
+/* The terms a pair adds to each particle's sums, in the order they are
+ * added (the legacy's statement order: SOLVER_SPEC.md §4.4; each is its
+ * own rounded addition):
+ *   X(TERM, accumulator, sign for i, sign for j) */
+#define PAIR_TERM_LIST(X)                                                                         \
+    X(AX_P, ax, -, +) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */                \
+    X(AZ_P, az, -, +)                                                                             \
+    X(AX_V, ax, -, +) /* the viscous acceleration */                                              \
+    X(AZ_V, az, -, +)                                                                             \
+    X(TE, ate, +, +)  /* m_other (pressure + viscous work) */                                     \
+    X(RHO, ar, +, +)  /* m_other v_ij . grad W */                                                 \
+    X(UX, ux, -, +)   /* XSPH: (u_i - u_j) m_other W / rhobar */                                  \
+    X(WX, wx, -, +)
+enum {
+#define PAIR_TERM_ENUM(name, acc, si, sj) TERM_##name,
+    PAIR_TERM_LIST(PAIR_TERM_ENUM)
+#undef PAIR_TERM_ENUM
+    PAIR_TERMS
+};
+
+_Static_assert(PAIR_INPUTS <= SPH_BATCH_INPUTS && PAIR_TERMS <= SPH_BATCH_TERMS,
+               "pair_batch.h holds every pair input and term");
+
+/* a particle's sums, kept in registers over a run of its pairs */
+#define PAIR_ACC_LIST(X) X(ax) X(az) X(ar) X(ate) X(ux) X(wx)
+struct pair_acc {
+#define PAIR_ACC_FIELD(f) sph_real f;
+    PAIR_ACC_LIST(PAIR_ACC_FIELD)
+#undef PAIR_ACC_FIELD
+};
+
+static inline void pair_acc_load(const struct sph_particles *p, int i, struct pair_acc *a)
+{
+#define PAIR_ACC_LOAD(f) a->f = p->f[i];
+    PAIR_ACC_LIST(PAIR_ACC_LOAD)
+#undef PAIR_ACC_LOAD
+}
+
+static inline void pair_acc_store(struct sph_particles *p, int i, const struct pair_acc *a)
+{
+#define PAIR_ACC_STORE(f) p->f[i] = a->f;
+    PAIR_ACC_LIST(PAIR_ACC_STORE)
+#undef PAIR_ACC_STORE
+}
+
+/* the terms of one pair added to i's sums (ti) or j's (tj) */
+SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride)
+{
+#define PAIR_ADD_I(name, acc, si, sj) a->acc = a->acc si ti[TERM_##name * stride];
+    PAIR_TERM_LIST(PAIR_ADD_I)
+#undef PAIR_ADD_I
+}
+
+SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stride)
+{
+#define PAIR_ADD_J(name, acc, si, sj) a->acc = a->acc sj tj[TERM_##name * stride];
+    PAIR_TERM_LIST(PAIR_ADD_J)
+#undef PAIR_ADD_J
+}
+
+/* A pair's geometry: separation r_ij = r_i - r_j, r^2, W and grad_i W. */
+struct pair_geom {
+    sph_pos drx, drz;
+    sph_real rr2, wab, frx, frz;
+};
+
+/* A pair's inputs (in[IN_* x stride]) and the terms it writes for i and j
+ * (ti, tj[TERM_* x stride]): the batch's columns for this pair. */
+struct pair_io {
+    const sph_real *in;
+    sph_real *ti, *tj;
+    int stride;
+};
+#define PAIR_IN(c, name) ((c)->in[IN_##name * (c)->stride])
+#define PAIR_TI(c, name) ((c)->ti[TERM_##name * (c)->stride])
+#define PAIR_TJ(c, name) ((c)->tj[TERM_##name * (c)->stride])
+
+/* the work of a force in the energy equation, for i and for j */
+struct pair_work {
+    sph_real i, j;
+};
+
+#endif

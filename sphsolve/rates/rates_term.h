@@ -1,0 +1,33 @@
+/* The rates a pair adds besides the forces (SOLVER_SPEC.md §4.4):
+ *   de_i/dt   += m_j (pressure work + viscous work)
+ *   drho_i/dt += m_j v_ij . grad_i W                 (continuity)
+ *   XSPH: u_i -= m_j (u_i - u_j) W / rhobar          (Monaghan 1989, eps in rates.h) */
+#ifndef SPH_RATES_TERM_H
+#define SPH_RATES_TERM_H
+
+#include "../pair/pair_terms.h"
+
+SPH_PAIR_FN void rates_term(const struct pair_geom *g, struct pair_io *c, sph_real p_v,
+                            struct pair_work visc)
+{
+    const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
+    const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
+    const sph_real vgrad = g->frx * dux + g->frz * duz;
+    const sph_real term1 = R(0.5) * p_v * vgrad;
+    PAIR_TI(c, TE) = mj * (term1 + visc.i);
+    PAIR_TJ(c, TE) = mi * (term1 + visc.j);
+
+    const sph_real dot2 = dux * g->frx + duz * g->frz;
+    PAIR_TI(c, RHO) = mj * dot2;
+    PAIR_TJ(c, RHO) = mi * dot2;
+
+    const sph_real one_over_rhobar = R(2.0) / PAIR_IN(c, RHO_SUM);
+    const sph_real sj = mj * g->wab * one_over_rhobar;
+    PAIR_TI(c, UX) = dux * sj;
+    PAIR_TI(c, WX) = duz * sj;
+    const sph_real si = mi * g->wab * one_over_rhobar;
+    PAIR_TJ(c, UX) = dux * si;
+    PAIR_TJ(c, WX) = duz * si;
+}
+
+#endif
