@@ -27,7 +27,7 @@
 #define SPH_INTEGRATOR_LIST(X, a)                                                                 \
     X(a, PREDICTOR_CORRECTOR, predictor_corrector, 1, "predictor-corrector", YES)                 \
     X(a, VERLET, verlet, 2, "Verlet", NO)                                                         \
-    X(a, SYMPLECTIC, symplectic, 3, "symplectic", NO)                                             \
+    X(a, SYMPLECTIC, symplectic, 3, "symplectic", YES)                                             \
     X(a, BEEMAN, beeman, 4, "Beeman", NO)
 
 #define SPH_DENSITY_FILTER_LIST(X, a)                                                             \

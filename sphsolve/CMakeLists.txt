@@ -19,7 +19,9 @@ set(SPH_SOLVER_SOURCES
     objects/gate.c
     filter/filter_shepard.c
     filter/filter_mls.c
+    integrator/stages.c
     integrator/predictor_corrector.c
+    integrator/symplectic.c
     energy.c
     output.c
     resume.c

@@ -147,6 +147,9 @@ struct sph_run {
     sph_real ddt_p, ddt_c;
     int nstep_dbc, idbc;
     int moving_objects; /* any of gate / wavemaker / wedge / bodies */
+    /* the rates of a stage in place of the SPH sweep (unit tests of the
+     * integrators: an oscillator, a falling particle); NULL in runs */
+    enum sph_status (*rates_hook)(struct sph_run *run, struct sph_err *err);
     long removed;       /* particles that left the domain */
 
     /* resume (resume.h) */

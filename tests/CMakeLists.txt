@@ -80,6 +80,7 @@ sph_test_program(test_io_resume LABEL format LIBS sphformats)
 sph_test_program(test_kernels LABEL unit LIBS sphsolver)
 sph_test_program(test_neighbours LABEL unit LIBS sphsolver)
 sph_test_program(test_pair_hand LABEL unit LIBS sphsolver)
+sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 
 add_executable(check_hydrostatic check_hydrostatic.c)
 target_link_libraries(check_hydrostatic PRIVATE sphformats m)
@@ -306,7 +307,7 @@ sph_test(ci_no_skips LABEL errors
 sph_test(compare_strict LABEL errors
          COMMAND bash ${SCRIPTS}/compare_strict.sh $<TARGET_FILE:sphcompare> ${SPH_LEGACY_DIR}/runs/Case1)
 foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
-          bc_repulsive symplectic kernel4 zero_density blowup)
+          bc_repulsive verlet kernel4 zero_density blowup)
   sph_test(solve_error_${e} LABEL errors
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})

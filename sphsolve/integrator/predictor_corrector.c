@@ -5,50 +5,14 @@
  * leaves min(dt_predictor, dt_corrector) for the next step. */
 #include "integrator.h"
 
-#include "../boundary/boundary.h"
-#include "../cells.h"
 #include "../eos/eos.h"
-#include "../interaction.h"
 #include "../objects/objects.h"
 #include "../parallel.h"
 #include "../timestep.h"
-#include "rates.h"
+#include "stages.h"
 
-/* refresh the lists and sweep */
-static enum sph_status rates(struct sph_run *run, struct sph_err *err)
-{
-    enum sph_status st = cells_refresh(run, err);
-    if (st)
-        return st;
-    interaction_forces(run);
-    return SPH_OK;
-}
-
-/* the fluid's half step from the saved state: positions first (their rate
- * is the stage's velocity), then velocities */
-static inline void half_step_motion(struct sph_run *run, size_t i, sph_real dt2)
-{
-    struct sph_particles *p = &run->p;
-    p->x[i] = p->xo[i] + dt2 * rate_x(run, i);
-    p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
-    p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
-    p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
-}
-
-/* the stage rules: a half step from the saved state, and the final
- * extrapolation y = 2 y_half - y_0 */
-static sph_real half_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
-{
-    (void)dt;
-    return p->rhoo[i] + dt2 * p->ar[i];
-}
-
-static sph_real half_te(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
-{
-    (void)dt;
-    return p->teo[i] + dt2 * p->ate[i];
-}
-
+/* the corrector's rules: the half step again (no volumes or EoS yet),
+ * then the extrapolation y = 2 y_half - y_0 */
 static sph_real final_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
 {
     (void)dt;
@@ -63,19 +27,8 @@ static sph_real final_te(const struct sph_particles *p, size_t i, sph_real dt, s
     return R(2.0) * p->te[i] - p->teo[i];
 }
 
-static const struct boundary_stage_rule predict = {1, 1, half_rho, half_te};
-static const struct boundary_stage_rule correct_half = {0, 0, half_rho, half_te};
+static const struct boundary_stage_rule correct_half = {0, 0, stage_half_rho, stage_half_te};
 static const struct boundary_stage_rule correct_final = {0, 1, final_rho, final_te};
-
-static inline void save_state(struct sph_particles *p, size_t i)
-{
-    p->xo[i] = p->x[i];
-    p->zo[i] = p->z[i];
-    p->uo[i] = p->u[i];
-    p->wo[i] = p->w[i];
-    p->rhoo[i] = p->rho[i];
-    p->teo[i] = p->te[i];
-}
 
 enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err)
 {
@@ -85,7 +38,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     enum sph_status st;
 
     /* predictor */
-    if ((st = rates(run, err)))
+    if ((st = stage_rates(run, err)))
         return st;
     if (run->par.variable_dt)
         run->ddt_p = timestep_variable(run);
@@ -95,20 +48,20 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
      * loops. */
     SPH_PARALLEL_FOR
     for (size_t i = first; i < nb; i++)
-        save_state(p, i);
+        stage_save(p, i);
     SPH_PARALLEL_FOR
     for (size_t i = nb; i < n; i++) {
-        save_state(p, i);
+        stage_save(p, i);
         p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         p->pvol[i] = p->m[i] / p->rho[i];
         p->te[i] = p->teo[i] + dt2 * p->ate[i];
         eos_particle(run, i);
-        half_step_motion(run, i, dt2);
+        stage_half_motion(run, i, dt2);
     }
-    boundary_stage(run, &predict, run->dt, dt2);
+    boundary_stage(run, &stage_rule_predict, run->dt, dt2);
 
     /* corrector */
-    if ((st = rates(run, err)))
+    if ((st = stage_rates(run, err)))
         return st;
     if (run->par.variable_dt) {
         run->ddt_c = timestep_variable(run);
@@ -119,7 +72,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     for (size_t i = nb; i < n; i++) {
         p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
         p->te[i] = p->teo[i] + dt2 * p->ate[i];
-        half_step_motion(run, i, dt2);
+        stage_half_motion(run, i, dt2);
         p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
         p->pvol[i] = p->m[i] / p->rho[i];
         p->te[i] = R(2.0) * p->te[i] - p->teo[i];

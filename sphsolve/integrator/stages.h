@@ -1,0 +1,43 @@
+/* What the integrators share (SOLVER_SPEC.md §2.2-2.6): the rates of a
+ * stage, the saved start-of-step state, the half step from it, and the
+ * stage rules by which the boundary treatment advances boundary densities
+ * alongside the fluid (boundary/boundary.h). */
+#ifndef SPH_STAGES_H
+#define SPH_STAGES_H
+
+#include "../boundary/boundary.h"
+#include "../run.h"
+#include "rates.h"
+
+/* The rates of a stage: the cell lists refreshed and the force sweep run
+ * (or, where a test installed one, run->rates_hook). */
+enum sph_status stage_rates(struct sph_run *run, struct sph_err *err);
+
+static inline void stage_save(struct sph_particles *p, size_t i)
+{
+    p->xo[i] = p->x[i];
+    p->zo[i] = p->z[i];
+    p->uo[i] = p->u[i];
+    p->wo[i] = p->w[i];
+    p->rhoo[i] = p->rho[i];
+    p->teo[i] = p->te[i];
+}
+
+/* the fluid's half step from the saved state: positions first (their rate
+ * is the stage's velocity, with XSPH), then velocities */
+static inline void stage_half_motion(struct sph_run *run, size_t i, sph_real dt2)
+{
+    struct sph_particles *p = &run->p;
+    p->x[i] = p->xo[i] + dt2 * rate_x(run, i);
+    p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
+    p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
+    p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
+}
+
+/* y = y_0 + dt2 f: the half step's density and thermal energy */
+sph_real stage_half_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2);
+sph_real stage_half_te(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2);
+/* the first stage of a step: the half step, with volumes and EoS after it */
+extern const struct boundary_stage_rule stage_rule_predict;
+
+#endif

@@ -1,0 +1,85 @@
+/* Symplectic position-Verlet scheme (SOLVER_SPEC.md §2.6): a half step
+ * with the rates at t (as the predictor-corrector's), the rates at
+ * t + dt/2, then the densities by the exact solution of the continuity
+ * equation over the step, rho = rho_0 (2 - e dt)/(2 + e dt) with
+ * e = -(drho/dt)/rho, the velocities by a whole step, and the positions
+ * by the mean of the old and new velocities (XSPH only enters the half
+ * step). The step leaves min(dt_predictor, dt_corrector) for the next one,
+ * the corrector's dt computed at the final state. */
+#include "integrator.h"
+
+#include "../eos/eos.h"
+#include "../objects/objects.h"
+#include "../parallel.h"
+#include "../timestep.h"
+#include "stages.h"
+
+/* the corrector's density rule, ((rho_0 (2 - e dt)) / (2 + e dt)) in the
+ * legacy's order; the thermal energy goes on from its half-step value */
+static sph_real symplectic_rho(const struct sph_particles *p, size_t i, sph_real dt,
+                               sph_real dt2)
+{
+    (void)dt2;
+    const sph_real eps_r = -p->ar[i] / p->rho[i];
+    return p->rhoo[i] * (R(2.0) - eps_r * dt) / (R(2.0) + eps_r * dt);
+}
+
+static sph_real symplectic_te(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)
+{
+    (void)dt;
+    return p->te[i] + dt2 * p->ate[i];
+}
+
+static const struct boundary_stage_rule correct = {0, 1, symplectic_rho, symplectic_te};
+
+enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb, first = (size_t)run->par.nstart - 1;
+    const sph_real dt = run->dt, dt2 = R(0.5) * dt;
+    enum sph_status st;
+
+    /* the half step */
+    if ((st = stage_rates(run, err)))
+        return st;
+    if (run->par.variable_dt)
+        run->ddt_p = timestep_variable(run);
+    SPH_PARALLEL_FOR
+    for (size_t i = first; i < nb; i++)
+        stage_save(p, i);
+    SPH_PARALLEL_FOR
+    for (size_t i = nb; i < n; i++) {
+        stage_save(p, i);
+        p->rho[i] = stage_half_rho(p, i, dt, dt2);
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->te[i] = stage_half_te(p, i, dt, dt2);
+        eos_particle(run, i);
+        stage_half_motion(run, i, dt2);
+    }
+    boundary_stage(run, &stage_rule_predict, dt, dt2);
+
+    /* the whole step from the rates at the half step */
+    if ((st = stage_rates(run, err)))
+        return st;
+    SPH_PARALLEL_FOR
+    for (size_t i = nb; i < n; i++) {
+        p->rho[i] = symplectic_rho(p, i, dt, dt2);
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->te[i] = symplectic_te(p, i, dt, dt2);
+        eos_particle(run, i);
+    }
+    boundary_stage(run, &correct, dt, dt2);
+    SPH_PARALLEL_FOR
+    for (size_t i = nb; i < n; i++) {
+        p->u[i] = p->uo[i] + dt * rate_u(run, i);
+        p->w[i] = p->wo[i] + dt * rate_w(run, i);
+        p->x[i] = p->xo[i] + dt2 * (p->uo[i] + p->u[i]);
+        p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
+    }
+    objects_move(run); /* with this step's dt, as the legacy */
+    if (run->par.variable_dt) {
+        run->ddt_c = timestep_variable(run);
+        run->dt = r_min(run->ddt_p, run->ddt_c);
+    }
+    return SPH_OK;
+}
