@@ -42,7 +42,7 @@
 
 #define SPH_VISCOSITY_LIST(X, a)                                                                  \
     X(a, ARTIFICIAL, artificial, 1, "artificial (Monaghan)", YES)                                 \
-    X(a, LAMINAR, laminar, 2, "laminar", NO)                                                      \
+    X(a, LAMINAR, laminar, 2, "laminar", YES)                                                      \
     X(a, LAMINAR_SPS, laminar_sps, 3, "laminar + sub-particle-scale turbulence", NO)
 
 #define SPH_EOS_LIST(X, a)                                                                        \

@@ -84,6 +84,30 @@ int main(void)
     /* the continuity and XSPH sums are antisymmetric too */
     CHECK_NEAR(p->ar[0], p->ar[1], 1e-12);
     CHECK_NEAR(p->ux[0] + p->ux[1], 0.0, 1e-12);
+
+    /* The laminar viscous term of the same pair, by hand, with nu = 0.5:
+     * temp = 2 nu / rhobar (r . grad W)/(r^2 + eta^2)
+     *      = 1 x (1 x -4.57e-2 - 1 x 4.57e-2)/(2 + 0.04) = -4.48039e-2;
+     * its acceleration m_j temp v_ij = -4.48039e-2 x (-0.1, -0.2)
+     *      = (4.48039e-3, 8.96078e-3) on i, the opposite on j; its work
+     * -temp |v_ij|^2 / 2 = 1.12010e-3 joins the pressure work
+     * p_v (grad W . v_ij)/2 = 2 x (-4.57e-3)/2 = -4.57e-3 in de_i/dt. */
+    run.par.viscos_val = R(0.5);
+    const struct pair_geom gl = {drx, drz, rr2, wab, frx, frz};
+    struct pair_io iol = {in, ti, tj, 1};
+    (void)pair_dynamic_terms(&run.par, tensile, VISCOSITY_LAMINAR, &gl, &iol);
+    struct pair_acc li = {0}, lj = {0};
+    pair_acc_add_i(&li, ti, 1);
+    pair_acc_add_j(&lj, tj, 1);
+    printf("laminar: a_v,i = (%.6e, %.6e), de_i/dt = %.6e\n", (double)-ti[TERM_AX_V],
+           (double)-ti[TERM_AZ_V], (double)ti[TERM_TE]);
+    CHECK_NEAR(-ti[TERM_AX_V], 4.48039e-3, 1e-8);
+    CHECK_NEAR(-ti[TERM_AZ_V], 8.96078e-3, 1e-8);
+    CHECK_NEAR(tj[TERM_AX_V], -4.48039e-3, 1e-8);
+    CHECK_NEAR(ti[TERM_TE], -4.57e-3 + 1.12010e-3, 1e-8);
+    /* the pressure part as before, the viscous part on top */
+    CHECK_NEAR(li.ax, -ti[TERM_AX_P] + 4.48039e-3, 1e-8);
+    CHECK_NEAR(li.ax + lj.ax, 0.0, 1e-12);
     particles_free(&run.p);
     return check_summary("test_pair_hand");
 }

@@ -6,6 +6,7 @@
 #define SPH_VISCOSITY_H
 
 #include "viscosity_artificial.h"
+#include "viscosity_laminar.h"
 
 SPH_PAIR_FN struct pair_work viscosity_term(const struct sph_params *k, int viscosity,
                                             const struct pair_geom *g, struct pair_io *c)

@@ -1,0 +1,29 @@
+/* Laminar viscosity (Lo & Shao 2002, SOLVER_SPEC.md §4.5), nu = viscos_val:
+ *   dv_i/dt += m_j (2 nu / rhobar) (r_ij . grad_i W)/(r^2 + eta^2) v_ij
+ * with its work -1/2 (2 nu / rhobar) (r . grad W)/(r^2 + eta^2) |v_ij|^2
+ * in the energy equation. Unlike the artificial viscosity it acts along
+ * v_ij, not along grad W. The slots hold the negated terms: the
+ * accumulation subtracts for i (pair_terms.h), the legacy adds. */
+#ifndef SPH_VISCOSITY_LAMINAR_H
+#define SPH_VISCOSITY_LAMINAR_H
+
+#include "../pair/pair_terms.h"
+
+SPH_PAIR_FN struct pair_work viscosity_laminar_term(const struct sph_params *k,
+                                                    const struct pair_geom *g, struct pair_io *c)
+{
+    const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
+    const sph_real one_over_rhobar = R(2.0) / PAIR_IN(c, RHO_SUM);
+    const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
+    /* ((2 nu)(1/rhobar)) ((r . grad W)/(r^2 + eta^2)), in the legacy's order */
+    const sph_real rgrad = (sph_real)(g->drx * g->frx + g->drz * g->frz);
+    const sph_real temp = R(2.0) * k->viscos_val * one_over_rhobar * (rgrad / (g->rr2 + k->eta2));
+    PAIR_TI(c, AX_V) = -(mj * temp * dux);
+    PAIR_TI(c, AZ_V) = -(mj * temp * duz);
+    PAIR_TJ(c, AX_V) = -(mi * temp * dux);
+    PAIR_TJ(c, AZ_V) = -(mi * temp * duz);
+    const sph_real work = -(R(0.5) * temp * (dux * dux + duz * duz));
+    return (struct pair_work){work, work};
+}
+
+#endif
