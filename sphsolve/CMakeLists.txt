@@ -67,10 +67,23 @@ target_link_libraries(sphsolve PRIVATE sphsolver)
 # The legacy-exact solver is always built too: float arithmetic in the
 # legacy's operation order, positions in float (XYZ precision 1, as the
 # demo dam breaks ask). It reproduces the Fortran's files byte for byte.
+# Two engines, positions in float (XYZ precision 1) and in double
+# (precision 2), and sphsolve-legacy, which runs the one the case asks for
+# (legacy_launcher.c).
+include(GNUInstallDirs)
 sph_solver_library(sphsolver_legacy DEFINITIONS SPH_SINGLE=1 SPH_LEGACY_EXACT=1)
-add_executable(sphsolve-legacy main.c)
-target_link_libraries(sphsolve-legacy PRIVATE sphsolver_legacy)
+add_executable(sphsolve-legacy-xz1 main.c)
+target_link_libraries(sphsolve-legacy-xz1 PRIVATE sphsolver_legacy)
+sph_solver_library(sphsolver_legacy_xz2 DEFINITIONS SPH_SINGLE=1 SPH_LEGACY_EXACT=1 SPH_POS_DOUBLE=1)
+add_executable(sphsolve-legacy-xz2 main.c)
+target_link_libraries(sphsolve-legacy-xz2 PRIVATE sphsolver_legacy_xz2)
+add_executable(sphsolve-legacy legacy_launcher.c)
+target_include_directories(sphsolve-legacy PRIVATE ${PROJECT_SOURCE_DIR}/formats)
+file(RELATIVE_PATH libexec_rel ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBEXECDIR}/sphysics-c)
+target_compile_definitions(sphsolve-legacy PRIVATE "SPH_LIBEXEC_DIR=\"${libexec_rel}\"")
+add_dependencies(sphsolve-legacy sphsolve-legacy-xz1 sphsolve-legacy-xz2)
 install(TARGETS sphsolve sphsolve-legacy)
+install(TARGETS sphsolve-legacy-xz1 sphsolve-legacy-xz2 DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/sphysics-c)
 
 # For the tests: solvers specialised to our Case1 and Case2 (their headers
 # written by sphgen at build time), and the default mode in single

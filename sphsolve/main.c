@@ -67,8 +67,9 @@ int main(int argc, char **argv)
             usage(stdout);
             return 0;
         } else if (!strcmp(a, "--version")) {
-            printf("sphsolve (sphysics-c) %s (%s), %s arithmetic, %s\n", SPH_VERSION_STRING,
-                   SPH_GIT_REVISION, SPH_REAL_NAME,
+            printf("sphsolve (sphysics-c) %s (%s), %s arithmetic, %s positions, %s\n",
+                   SPH_VERSION_STRING, SPH_GIT_REVISION, SPH_REAL_NAME,
+                   sizeof(sph_pos) == 8 ? "double" : "float",
                    SPH_SPECIALISED ? "specialised at compile time (sph_options.h)"
                                    : "options read from INDAT");
             return 0;

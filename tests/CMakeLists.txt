@@ -261,6 +261,9 @@ sph_test(sphrun LABEL agreement
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/hydrostatic_tank.txt)
 
 # legacy-exact mode: the Fortran's files byte for byte
+sph_test(legacy_launcher LABEL unit
+         COMMAND bash ${SCRIPTS}/legacy_launcher.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${PROJECT_SOURCE_DIR})
 sph_test(legacy_exact_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 window 0.305)
