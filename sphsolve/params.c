@@ -14,6 +14,15 @@ void params_derive(struct sph_run *run)
     k->i_gamma = (int)lround((double)k->gamma);
     k->vnorm_mass = k->lattice == 1 ? R(1.0) : k->lattice == 2 ? R(0.5) : R(0.0);
     k->nstart = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? k->nb + 1 : 1;
+    /* the repulsive wall force's strength (SOLVER_SPEC.md §1.3 item 5) */
+    if (SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE) {
+        const sph_real beta = k->coef / R(10.0);
+        k->one_over_beta_coef2 = R(1.0) / (beta * beta);
+        k->one_over_beta_coef = R(1.0) / beta;
+    } else {
+        k->one_over_beta_coef2 = k->one_over_beta_coef = R(0.0);
+    }
+    k->pi = pi;
     k->two_h = R(2.0) * k->h;
     /* the cell grid's constants (the legacy's ini_divide) */
     k->one_over_h = R(1.0) / k->h;

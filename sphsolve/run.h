@@ -30,6 +30,8 @@ struct sph_params {
     sph_real cs0;
     int i_gamma;
     sph_real vnorm_mass;
+    sph_real pi;                                    /* (float)(4 atan 1) in float builds */
+    sph_real one_over_beta_coef, one_over_beta_coef2; /* repulsive walls: 1/beta, 1/beta^2 */
     sph_real two_h, h2, fourh2, eta2, one_over_h, one_over_2h;
     /* kernel constants (only those of the chosen kernel are set) */
     sph_real a2, aa, f1, b1, e1, a24, c1, d1, c2, awen, bwen;
