@@ -15,6 +15,7 @@ set(SPH_SOLVER_SOURCES
     interaction.c
     timestep.c
     boundary/dbc.c
+    boundary/normals.c
     objects/objects.c
     objects/gate.c
     filter/filter_shepard.c

@@ -14,6 +14,8 @@
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
+#include "boundary/normals.h"
+#include "io_normals.h"
 #include "objects/objects.h"
 #include "options_table.h"
 #include "particles.h"
@@ -297,6 +299,47 @@ out:
     return st;
 }
 
+/* Repulsive boundaries: the walls' neighbour lists from NORMALS.init (its
+ * normals are recomputed from the positions, as the legacy does). */
+static enum sph_status load_walls(struct sph_run *run, struct sph_err *err)
+{
+    if (SPH_OPT(run, boundary) != BOUNDARY_REPULSIVE)
+        return SPH_OK;
+    char *path = sph_path_join(run->dir, "NORMALS.init"), *text = NULL;
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    size_t len = 0, n = 0;
+    struct sph_normal *rows = NULL;
+    int *prev = NULL, *next = NULL;
+    const int nb = run->par.nb;
+    enum sph_status st = sph_read_file(path, &text, &len, err);
+    if (st)
+        sph_err_prefix(err, "repulsive boundaries (iBC = 1) need NORMALS.init");
+    if (!st)
+        st = io_normals_read(text, len, path, nb, &rows, &n, err);
+    if (!st && (!(prev = malloc((n ? n : 1) * sizeof *prev)) ||
+                !(next = malloc((n ? n : 1) * sizeof *next))))
+        st = sph_fail(err, SPH_EFAIL, "out of memory");
+    for (size_t i = 0; !st && i < n; i++) {
+        if (rows[i].prev < 1 || rows[i].prev > nb || rows[i].next < 1 || rows[i].next > nb)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:%zu: neighbours: expected boundary particles 1..%d, got '%d %d'",
+                          path, i + 1, nb, rows[i].prev, rows[i].next);
+        else {
+            prev[i] = rows[i].prev - 1;
+            next[i] = rows[i].next - 1;
+        }
+    }
+    if (!st)
+        st = normals_init(run, prev, next, err);
+    free(prev);
+    free(next);
+    free(rows);
+    free(text);
+    free(path);
+    return st;
+}
+
 /* Snapshot `number` of the HDF5 run file at h5 (path is a name for the
  * messages), at the precision it was written in. */
 static enum sph_status read_h5_snapshot(const char *h5, const char *path, int number, int np,
@@ -447,9 +490,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         fprintf(stderr,
                 "sphsolve: warning: the case asks for %s-precision positions but this "
                 "legacy-exact build uses %s; the files will not match the legacy byte for "
-                "byte (build with -DSPH_LEGACY_EXACT=ON%s)\n",
-                prec == 2 ? "double" : "single", SPH_POS_DOUBLE ? "double" : "float",
-                prec == 2 ? " -DSPH_POSITIONS_DOUBLE=ON" : "");
+                "byte (sphsolve-legacy runs the engine the case asks for)\n",
+                prec == 2 ? "double" : "single", SPH_POS_DOUBLE ? "double" : "float");
 #else
     (void)case_position_precision;
 #endif
@@ -464,6 +506,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         if (found) {
             run->resumed = 1;
             SPH_TRY(load_objects(run, err));
+            SPH_TRY(load_walls(run, err));
             SPH_TRY(capacity_check_disk(run, err));
             return cells_setup(run, err);
         }
@@ -496,7 +539,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         }
     }
     if ((st = load_particles(run, part, err)) || (st = load_objects(run, err)) ||
-        (st = capacity_check_disk(run, err)))
+        (st = load_walls(run, err)) || (st = capacity_check_disk(run, err)))
         return st;
     return cells_init(run, err);
 }
@@ -508,4 +551,5 @@ void run_free(struct sph_run *run)
     particles_free(&run->p);
     cells_free(&run->cells);
     objects_free(run);
+    normals_free(run);
 }

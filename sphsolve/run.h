@@ -114,6 +114,16 @@ struct sph_objects {
     size_t n, cap;
 };
 
+/* Repulsive boundaries: the wall of each boundary particle (slot i is
+ * boundary particle i: boundary particles keep their storage order), from
+ * boundary/normals.c. */
+struct sph_walls {
+    size_t n;
+    sph_real *xn, *zn, *xt, *zt; /* unit normal and tangent */
+    sph_real *d_prev, *d_next;   /* spacings to the two neighbours */
+    int *prev, *next;            /* the neighbours, 0-based (NORMALS.init) */
+};
+
 struct sph_dt_info {
     sph_real dt1, dt2, dt_new; /* of the last variable-time-step call */
 };
@@ -133,6 +143,7 @@ struct sph_run {
     struct sph_particles p;
     struct sph_cells cells;
     struct sph_objects objects;
+    struct sph_walls walls;
 
     /* domain */
     sph_real xmax_container, xmin_container, zmin_container;

@@ -82,6 +82,7 @@ sph_test_program(test_neighbours LABEL unit LIBS sphsolver)
 sph_test_program(test_pair_hand LABEL unit LIBS sphsolver)
 sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 sph_test_program(test_monaghan LABEL unit LIBS sphsolver)
+sph_test_program(test_normals LABEL unit LIBS sphsolver)
 
 add_executable(check_hydrostatic check_hydrostatic.c)
 target_link_libraries(check_hydrostatic PRIVATE sphformats m)
