@@ -51,7 +51,7 @@
     X(a, MORRIS, morris, 3, "Morris", NO)
 
 #define SPH_BOUNDARY_LIST(X, a)                                                                   \
-    X(a, REPULSIVE, repulsive, 1, "repulsive force (Monaghan & Kos)", NO)                         \
+    X(a, REPULSIVE, repulsive, 1, "repulsive force (Monaghan & Kos)", YES)                         \
     X(a, DYNAMIC, dynamic, 2, "dynamic particles (Dalrymple & Knio)", YES)
 
 #define SPH_RIEMANN_LIST(X, a)                                                                    \

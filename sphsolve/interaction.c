@@ -3,6 +3,7 @@
 #include "parallel.h"
 
 #include "boundary/pair_dynamic.h"
+#include "boundary/pair_repulsive.h"
 #include "pair_batch.h"
 
 /* A force sweep per boundary treatment (the pair bodies of boundary/),
@@ -22,13 +23,24 @@ struct force_ctx {
 #undef FORCE_INPUTS
 #undef FORCE_TERMS
 
+#define FORCE_BODY repulsive
+#define FORCE_INPUTS PAIR_REPULSIVE_INPUTS
+#define FORCE_TERMS pair_repulsive_terms
+#define FORCE_WALLS pair_repulsive_walls
+#include "pair/force_sweep.h"
+#undef FORCE_BODY
+#undef FORCE_INPUTS
+#undef FORCE_TERMS
+#undef FORCE_WALLS
+
 void interaction_forces(struct sph_run *run)
 {
     struct sph_particles *p = &run->p;
     const size_t n = p->n;
-    /* floating-body particles (none yet), then every integrated particle */
+    /* every particle: with repulsive boundaries the boundary particles'
+     * sums are not used, but their pairs' vectorised terms read them */
     SPH_PARALLEL_FOR
-    for (size_t i = (size_t)run->par.nstart - 1; i < n; i++) {
+    for (size_t i = 0; i < n; i++) {
         p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
         p->ax[i] = p->az[i] = p->ar[i] = 0;
         p->ux[i] = p->wx[i] = 0;

@@ -114,9 +114,9 @@ struct sph_objects {
     size_t n, cap;
 };
 
-/* Repulsive boundaries: the wall of each boundary particle (slot i is
- * boundary particle i: boundary particles keep their storage order), from
- * boundary/normals.c. */
+/* Repulsive boundaries: the wall of each boundary particle, in case order
+ * (boundary/normals.c); boundary particles occupy the storage slots below
+ * nb, in an order of their own. */
 struct sph_walls {
     size_t n;
     sph_real *xn, *zn, *xt, *zt; /* unit normal and tangent */

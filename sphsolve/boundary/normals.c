@@ -47,27 +47,28 @@ void normals_update(struct sph_run *run, size_t first, size_t last)
     const struct sph_particles *p = &run->p;
     const sph_real tiny = run->par.h * R(1.0e-3);
     for (size_t i = first; i < last && i < w->n; i++) {
-        /* boundary particles keep their storage slot: slot i is particle i */
+        /* the walls are in case order; the particles in storage order */
         const size_t im = (size_t)w->prev[i], ip = (size_t)w->next[i];
+        const size_t si = (size_t)p->slot[i], sm = (size_t)p->slot[im], sp = (size_t)p->slot[ip];
         sph_pos xp, zp, xn, zn; /* the previous and the next point */
         if (ip == i) {          /* the end of a wall: mirror the previous point */
-            xp = p->x[im];
-            zp = p->z[im];
-            xn = p->x[i] + (p->x[i] - p->x[im]);
-            zn = p->z[i] + (p->z[i] - p->z[im]);
+            xp = p->x[sm];
+            zp = p->z[sm];
+            xn = p->x[si] + (p->x[si] - p->x[sm]);
+            zn = p->z[si] + (p->z[si] - p->z[sm]);
         } else if (im == i) { /* the start: mirror the next point */
-            xn = p->x[ip];
-            zn = p->z[ip];
-            xp = p->x[i] - (p->x[ip] - p->x[i]);
-            zp = p->z[i] - (p->z[ip] - p->z[i]);
+            xn = p->x[sp];
+            zn = p->z[sp];
+            xp = p->x[si] - (p->x[sp] - p->x[si]);
+            zp = p->z[si] - (p->z[sp] - p->z[si]);
         } else {
-            xp = p->x[im];
-            zp = p->z[im];
-            xn = p->x[ip];
-            zn = p->z[ip];
+            xp = p->x[sm];
+            zp = p->z[sm];
+            xn = p->x[sp];
+            zn = p->z[sp];
         }
-        const sph_real fx = (sph_real)(xn - p->x[i]), fz = (sph_real)(zn - p->z[i]);
-        const sph_real bx = (sph_real)(p->x[i] - xp), bz = (sph_real)(p->z[i] - zp);
+        const sph_real fx = (sph_real)(xn - p->x[si]), fz = (sph_real)(zn - p->z[si]);
+        const sph_real bx = (sph_real)(p->x[si] - xp), bz = (sph_real)(p->z[si] - zp);
         const sph_real dx = fx + bx, dz = fz + bz;
         const sph_real rb = r_sqrt(dx * dx + dz * dz);
         /* a particle alone on its wall has no direction: no wall force

@@ -13,7 +13,9 @@
 enum sph_status normals_init(struct sph_run *run, const int *prev, const int *next,
                              struct sph_err *err);
 void normals_free(struct sph_run *run);
-/* Recomputes the walls of boundary particles first..last - 1 (0-based)
+/* The walls are kept in case order (wall k is boundary particle k + 1,
+ * wherever the storage order puts it: p->slot[k]).
+ * Recomputes the walls of boundary particles first..last - 1 (0-based)
  * from the current positions: n = (-d_z, d_x)/|d| with d the sum of the
  * spacings to both neighbours (a missing neighbour mirrored), t = (n_z,
  * -n_x), and the two spacings (h/1000 where one is 0). */

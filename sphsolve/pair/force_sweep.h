@@ -4,6 +4,10 @@
  *   FORCE_INPUTS   its input list: X(arg, INPUT, VIEW, how, when) (pair_terms.h)
  *   FORCE_TERMS    its terms: sph_real FORCE_TERMS(k, tensile, viscosity, g, c),
  *                  returning the pair's v.r/(r^2 + eta^2) for the time step
+ * and optionally
+ *   FORCE_WALLS    void FORCE_WALLS(run, b): rewrites the terms of some pairs
+ *                  of the batch after the vectorised pass (a part of the body
+ *                  that is not worth vectorising: the repulsive walls)
  *
  * What it makes, in the order a batch runs (pair_batch.h):
  *  - the gather: on AVX-512 builds the search gathers the accepted pairs'
@@ -227,6 +231,9 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
     }
     pair_kernel_pass(run, b);
     ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
+#ifdef FORCE_WALLS
+    FORCE_WALLS(run, b);
+#endif
     FORCE_FN(apply)(run, b);
     b->n = 0;
 }

@@ -55,8 +55,8 @@ for c in $cases; do
     mkdir -p "$work/gen$c"
     (cd "$work/gen$c" && "$a/sphgen/sphgen" -q "$in")
     t=$(echo " $tmax " | grep -oE " $c:[0-9.eE+-]+ " | cut -d: -f2 | tr -d ' ' || true)
-    # INDAT line 30 is tmax
-    if [ -n "$t" ]; then sed -i "30s/.*/   $t/" "$work/gen$c/INDAT"; else t=$(sed -n 30p "$work/gen$c/INDAT" | tr -d ' '); fi
+    # INDAT line 31 is tmax
+    if [ -n "$t" ]; then sed -i "31s/.*/   $t/" "$work/gen$c/INDAT"; else t=$(sed -n 31p "$work/gen$c/INDAT" | tr -d ' '); fi
     ta=() tb=()
     for ((r = 1; r <= runs; r++)); do
         for side in a b; do

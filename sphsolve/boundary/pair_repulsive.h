@@ -1,0 +1,72 @@
+/* The pair body of repulsive boundaries (Monaghan & Kos 1999; SOLVER_SPEC.md
+ * §4.6): fluid-fluid pairs take the same terms as with dynamic boundaries;
+ * a pair of a fluid and a boundary particle exchanges only the wall force
+ * (boundary/monaghan_force.h) and the wall viscosity
+ *   dv_f/dt += V_f nu_wall (r . grad W)/(r^2 + eta^2) (v_f - v_b)
+ * on the fluid particle: no density, energy or XSPH terms, and nothing for
+ * the boundary particle, whose motion is prescribed.
+ *
+ * The terms pass computes the fluid-fluid terms of every pair, vectorised;
+ * then pair_repulsive_walls rewrites the few pairs with a boundary
+ * particle, one by one (the wall force has branches and a cosine). */
+#ifndef SPH_PAIR_REPULSIVE_H
+#define SPH_PAIR_REPULSIVE_H
+
+#include "monaghan_force.h"
+#include "pair_dynamic.h"
+
+#define PAIR_REPULSIVE_INPUTS PAIR_DYNAMIC_INPUTS
+#define pair_repulsive_terms pair_dynamic_terms
+
+/* the wall of the boundary particle in storage slot b (walls are in case
+ * order) */
+static inline void pair_wall_of(const struct sph_run *run, int b, struct monaghan_wall *w)
+{
+    const struct sph_walls *s = &run->walls;
+    const struct sph_particles *p = &run->p;
+    const int k = p->id[b];
+    *w = (struct monaghan_wall){s->xn[k],     s->zn[k],     s->xt[k], s->zt[k],
+                                s->d_prev[k], s->d_next[k], (sph_real)p->z[b], p->u[b], p->w[b]};
+}
+
+/* The pairs of batch b with a boundary particle (storage slots below nb),
+ * in place of their fluid-fluid terms. */
+static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_batch *b)
+{
+    const struct sph_params *k = &run->par;
+    const struct sph_particles *p = &run->p;
+    const int nb = k->nb;
+    for (int q = 0; q < b->n; q++) {
+        const int i = b->i[q], j = b->j[q];
+        if (i >= nb && j >= nb)
+            continue;
+        struct pair_io c = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};
+        for (int t = 0; t < PAIR_TERMS; t++)
+            c.ti[t * c.stride] = c.tj[t * c.stride] = R(0.0);
+        const sph_pos drx = b->drx[q], drz = b->drz[q];
+        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+        const sph_real dux = PAIR_IN(&c, DUX), duz = PAIR_IN(&c, DUZ);
+        const sph_real rgrad = (sph_real)(drx * b->frx[q] + drz * b->frz[q]);
+        struct monaghan_wall w;
+        sph_real fx, fz;
+        if (j < nb) { /* fluid i, boundary j */
+            pair_wall_of(run, j, &w);
+            monaghan_force(k, &w, drx, drz, dux, duz, p->cs[i], p->z[i], &fx, &fz);
+            const sph_real temp = p->pvol[i] * k->visc_wall * (rgrad / (rr2 + k->eta2));
+            PAIR_TI(&c, AX_P) = -fx;
+            PAIR_TI(&c, AZ_P) = -fz;
+            PAIR_TI(&c, AX_V) = -(temp * dux);
+            PAIR_TI(&c, AZ_V) = -(temp * duz);
+        } else { /* boundary i, fluid j */
+            pair_wall_of(run, i, &w);
+            monaghan_force(k, &w, -drx, -drz, -dux, -duz, p->cs[j], p->z[j], &fx, &fz);
+            const sph_real temp = p->pvol[j] * k->visc_wall * (rgrad / (rr2 + k->eta2));
+            PAIR_TJ(&c, AX_P) = fx;
+            PAIR_TJ(&c, AZ_P) = fz;
+            PAIR_TJ(&c, AX_V) = -(temp * dux);
+            PAIR_TJ(&c, AZ_V) = -(temp * duz);
+        }
+    }
+}
+
+#endif
