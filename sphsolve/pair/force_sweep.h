@@ -15,14 +15,14 @@
  *    list order (sph_cells.view); elsewhere a scalar gather after the
  *    search (pair_search.h). Both are made from the input list, with the
  *    same operations, so they gather the same values;
- *  - the kernel pass (pair_kernel.h), one per kernel, chosen per batch;
- *  - the terms pass, instantiated per (tensile, viscosity) and chosen per
- *    batch, so no option is tested inside the pair loop;
+ *  - the terms pass: the kernel (kernel/) and the body's terms in one
+ *    vectorised loop, instantiated per (kernel, viscosity, tensile) and
+ *    chosen per batch, so no option is tested inside the pair loop;
  *  - the accumulation, pair after pair in the order found (pair_terms.h);
  *  - the sweep (sweep.h) around them, compiled once per body. */
 #include "../parallel.h"
 #include "../pair_search.h"
-#include "pair_kernel.h"
+#include "../kernel/kernel.h"
 #include "pair_terms.h"
 
 #define FORCE_CAT2(a, b) a##b
@@ -161,34 +161,68 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
 }
 #endif
 
-/* the terms pass (pass 1b after the kernel pass): the body's terms of
- * every pair, vectorised; TENSILE and VISCOSITY are constants in each
- * copy. Returns the running maximum of v.r/(r^2 + eta^2). */
-#define FORCE_TERMS_PASS(TENSILE, VISCOSITY)                                                      \
+/* The terms pass (pass 1b): the kernel and the body's terms of every pair,
+ * vectorised, in one loop (intermediates stay in registers); KFN, TENSILE
+ * and VISCOSITY are constants in each copy, one per (kernel, viscosity,
+ * tensile), chosen per batch. Keeps grad W in the batch for FORCE_WALLS.
+ * Returns the running maximum of v.r/(r^2 + eta^2). */
+#ifdef FORCE_WALLS
+#define FORCE_KEEP_GRAD 1
+#else
+#define FORCE_KEEP_GRAD 0
+#endif
+#define FORCE_TERMS_PASS(KFN, TENSILE, VISCOSITY)                                                 \
     do {                                                                                          \
         _Pragma("omp simd reduction(max : vdt)") for (int q = 0; q < n; q++)                      \
         {                                                                                         \
             const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
-            const struct pair_geom g = {drx, drz, (sph_real)(drx * drx + drz * drz), b->wab[q],   \
-                                        b->frx[q], b->frz[q]};                                    \
+            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
+            sph_real w, fx, fz;                                                                   \
+            KFN(k, rr2, drx, drz, &w, &fx, &fz);                                                  \
+            if (FORCE_KEEP_GRAD) {                                                                \
+                b->frx[q] = fx;                                                                   \
+                b->frz[q] = fz;                                                                   \
+            }                                                                                     \
+            const struct pair_geom g = {drx, drz, rr2, w, fx, fz};                                \
             struct pair_io io = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};         \
             vdt = r_max(FORCE_TERMS(k, TENSILE, VISCOSITY, &g, &io), vdt);                        \
         }                                                                                         \
     } while (0)
 
+/* a case per viscosity this solver implements, kname the kernel's name
+ * (passed through the list) */
+#define FORCE_VISC_CASE_YES(kname, VNAME, value)                                                  \
+    case value:                                                                                   \
+        if (k->tensile)                                                                           \
+            FORCE_TERMS_PASS(kernel_##kname, 1, VISCOSITY_##VNAME);                               \
+        else                                                                                      \
+            FORCE_TERMS_PASS(kernel_##kname, 0, VISCOSITY_##VNAME);                               \
+        break;
+#define FORCE_VISC_CASE_NO(kname, VNAME, value)
+#define FORCE_VISC_CASE(kname, VNAME, vname, value, text, SOLVER)                                 \
+    FORCE_VISC_CASE_##SOLVER(kname, VNAME, value)
+/* the terms pass of one kernel: force_terms_<kernel>_<body> */
+#define FORCE_DEFINE_TERMS(KNAME, kname)                                                          \
+    static sph_real FORCE_FN(FORCE_CAT(terms_, kname))(const struct sph_run *run,                 \
+                                                       struct pair_batch *b, sph_real vdt)        \
+    {                                                                                             \
+        const struct sph_params *k = &run->par;                                                   \
+        const int n = b->n;                                                                       \
+        switch (SPH_OPT(run, viscosity)) {                                                        \
+            SPH_VISCOSITY_LIST(FORCE_VISC_CASE, kname)                                            \
+        }                                                                                         \
+        return vdt;                                                                               \
+    }
+SPH_KERNEL_LIST(SPH_OPTION_EACH, FORCE_DEFINE_TERMS)
+#undef FORCE_DEFINE_TERMS
+
 static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b, sph_real vdt)
 {
-    const struct sph_params *k = &run->par;
-    const int n = b->n;
-#define FORCE_TERMS_CASE(NAME, name)                                                              \
-    if (k->tensile)                                                                               \
-        FORCE_TERMS_PASS(1, VISCOSITY_##NAME);                                                    \
-    else                                                                                          \
-        FORCE_TERMS_PASS(0, VISCOSITY_##NAME);
-    switch (SPH_OPT(run, viscosity)) {
-        SPH_VISCOSITY_LIST(SPH_OPTION_CASE, FORCE_TERMS_CASE)
+#define FORCE_KERNEL_CALL(KNAME, kname) return FORCE_FN(FORCE_CAT(terms_, kname))(run, b, vdt);
+    switch (SPH_OPT(run, kernel)) {
+        SPH_KERNEL_LIST(SPH_OPTION_CASE, FORCE_KERNEL_CALL)
     }
-#undef FORCE_TERMS_CASE
+#undef FORCE_KERNEL_CALL
     return vdt;
 }
 
@@ -229,7 +263,6 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
             PAIR_GATHER(FORCE_INPUTS, &run->p, i, j, &b->in[0][q], SPH_BATCH_LD);
         }
     }
-    pair_kernel_pass(run, b);
     ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
 #ifdef FORCE_WALLS
     FORCE_WALLS(run, b);
@@ -258,6 +291,10 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #undef SWEEP_SEARCH_RANGE
 
 #undef FORCE_TERMS_PASS
+#undef FORCE_KEEP_GRAD
+#undef FORCE_VISC_CASE
+#undef FORCE_VISC_CASE_YES
+#undef FORCE_VISC_CASE_NO
 #undef FORCE_GATHERING_SEARCH
 #undef FORCE_NEEDS_VIEW_SUB
 #undef FORCE_NEEDS_VIEW_ADD
