@@ -75,6 +75,7 @@ int main(int argc, char **argv)
         if (!strcmp(a, "--positions")) {
             if (i + 1 >= argc) {
                 fputs("sphsolve-legacy: --positions: expected single or double\n", stderr);
+                free(args);
                 return 2;
             }
             v = argv[++i];
@@ -89,6 +90,7 @@ int main(int argc, char **argv)
             else {
                 fprintf(stderr,
                         "sphsolve-legacy: --positions: expected single or double, got '%s'\n", v);
+                free(args);
                 return 2;
             }
             continue;
@@ -110,6 +112,7 @@ int main(int argc, char **argv)
                 "sphsolve-legacy: %s: SPH_PRECISION_XZ: expected SPH_PRECISION_XZ_SINGLE or "
                 "SPH_PRECISION_XZ_DOUBLE\n",
                 header);
+        free(args);
         return 2;
     }
     if (forced && xz && forced != xz)
@@ -125,6 +128,7 @@ int main(int argc, char **argv)
     ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
     if (len <= 0) {
         fprintf(stderr, "sphsolve-legacy: cannot find its own location: %s\n", strerror(errno));
+        free(args);
         return 1;
     }
     self[len] = '\0';
@@ -145,5 +149,6 @@ int main(int argc, char **argv)
     args[0] = engine;
     execv(engine, args);
     fprintf(stderr, "sphsolve-legacy: cannot run %s: %s\n", engine, strerror(errno));
+    free(args);
     return 1;
 }
