@@ -33,32 +33,13 @@ static const struct boundary_stage_rule correct_final = {0, 1, final_rho, final_
 enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *err)
 {
     struct sph_particles *p = &run->p;
-    const size_t n = p->n, nb = (size_t)run->par.nb, first = (size_t)run->par.nstart - 1;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
     const sph_real dt2 = R(0.5) * run->dt;
     enum sph_status st;
 
     /* predictor */
-    if ((st = stage_rates(run, err)))
+    if ((st = stage_predict(run, err)))
         return st;
-    if (run->par.variable_dt)
-        run->ddt_p = timestep_variable(run);
-    /* Each fluid particle's updates depend on itself only, and the
-     * boundary updates (boundary_stage) on boundary particles only: one
-     * pass over the fluid per stage, in the order of the legacy's separate
-     * loops. */
-    SPH_PARALLEL_FOR
-    for (size_t i = first; i < nb; i++)
-        stage_save(p, i);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        stage_save(p, i);
-        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
-        p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = p->teo[i] + dt2 * p->ate[i];
-        eos_particle(run, i);
-        stage_half_motion(run, i, dt2);
-    }
-    boundary_stage(run, &stage_rule_predict, run->dt, dt2);
 
     /* corrector */
     if ((st = stage_rates(run, err)))

@@ -1,7 +1,10 @@
 #include "stages.h"
 
 #include "../cells.h"
+#include "../eos/eos.h"
 #include "../interaction.h"
+#include "../parallel.h"
+#include "../timestep.h"
 
 enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
 {
@@ -27,3 +30,32 @@ sph_real stage_half_te(const struct sph_particles *p, size_t i, sph_real dt, sph
 }
 
 const struct boundary_stage_rule stage_rule_predict = {1, 1, stage_half_rho, stage_half_te};
+
+enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb, first = (size_t)run->par.nstart - 1;
+    const sph_real dt = run->dt, dt2 = R(0.5) * dt;
+    enum sph_status st = stage_rates(run, err);
+    if (st)
+        return st;
+    if (run->par.variable_dt)
+        run->ddt_p = timestep_variable(run);
+    /* Each fluid particle's updates depend on itself only, and the
+     * boundary updates (boundary_stage) on boundary particles only: one
+     * pass over the fluid, in the order of the legacy's separate loops. */
+    SPH_PARALLEL_FOR
+    for (size_t i = first; i < nb; i++)
+        stage_save(p, i);
+    SPH_PARALLEL_FOR
+    for (size_t i = nb; i < n; i++) {
+        stage_save(p, i);
+        p->rho[i] = stage_half_rho(p, i, dt, dt2);
+        p->pvol[i] = p->m[i] / p->rho[i];
+        p->te[i] = stage_half_te(p, i, dt, dt2);
+        eos_particle(run, i);
+        stage_half_motion(run, i, dt2);
+    }
+    boundary_stage(run, &stage_rule_predict, dt, dt2);
+    return SPH_OK;
+}

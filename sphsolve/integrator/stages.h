@@ -40,4 +40,10 @@ sph_real stage_half_te(const struct sph_particles *p, size_t i, sph_real dt, sph
 /* the first stage of a step: the half step, with volumes and EoS after it */
 extern const struct boundary_stage_rule stage_rule_predict;
 
+/* The first stage of the predictor-corrector and symplectic steps
+ * (SOLVER_SPEC.md §2.4, §2.6): the rates at t (and the predictor's time
+ * step), the state saved, the fluid's half step with dt/2 = run->dt/2,
+ * then the boundary treatment's. */
+enum sph_status stage_predict(struct sph_run *run, struct sph_err *err);
+
 #endif

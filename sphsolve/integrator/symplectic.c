@@ -35,28 +35,13 @@ static const struct boundary_stage_rule correct = {0, 1, symplectic_rho, symplec
 enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
 {
     struct sph_particles *p = &run->p;
-    const size_t n = p->n, nb = (size_t)run->par.nb, first = (size_t)run->par.nstart - 1;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
     const sph_real dt = run->dt, dt2 = R(0.5) * dt;
     enum sph_status st;
 
-    /* the half step */
-    if ((st = stage_rates(run, err)))
+    /* the half step, as the predictor-corrector's */
+    if ((st = stage_predict(run, err)))
         return st;
-    if (run->par.variable_dt)
-        run->ddt_p = timestep_variable(run);
-    SPH_PARALLEL_FOR
-    for (size_t i = first; i < nb; i++)
-        stage_save(p, i);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        stage_save(p, i);
-        p->rho[i] = stage_half_rho(p, i, dt, dt2);
-        p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = stage_half_te(p, i, dt, dt2);
-        eos_particle(run, i);
-        stage_half_motion(run, i, dt2);
-    }
-    boundary_stage(run, &stage_rule_predict, dt, dt2);
 
     /* the whole step from the rates at the half step */
     if ((st = stage_rates(run, err)))
