@@ -22,6 +22,24 @@
 #define SPH_SEARCH_AVX512 0
 #endif
 
+#if SPH_SEARCH_AVX512
+/* The candidate test, eight list entries from jj (fewer at j1): the
+ * entries' mask (valid), their separations from (xi, zi) and the mask of
+ * those closer than 2h (and not coincident). */
+static inline __mmask8 pair_search_test8(const sph_pos *restrict cx, const sph_pos *restrict cz,
+                                         int jj, int j1, __m512d vxi, __m512d vzi, __m512d vlim,
+                                         __m512d vmin, __mmask8 *valid, __m512d *dx, __m512d *dz)
+{
+    const int left = j1 - jj;
+    *valid = left >= 8 ? (__mmask8)0xff : (__mmask8)((1u << left) - 1);
+    *dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(*valid, cx + jj));
+    *dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(*valid, cz + jj));
+    const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(*dx, *dx), _mm512_mul_pd(*dz, *dz));
+    const __mmask8 m = _mm512_mask_cmp_pd_mask(*valid, r2, vlim, _CMP_LT_OQ);
+    return _mm512_mask_cmp_pd_mask(m, r2, vmin, _CMP_GT_OQ);
+}
+#endif
+
 /* Appends the pairs of i with entries [j0, j1) of a list to bi/bj, which
  * have room for j1 - j0 + SPH_SEARCH_SLACK entries; returns their number. */
 static inline int pair_search_range(const sph_pos *restrict cx, const sph_pos *restrict cz,
@@ -35,13 +53,12 @@ static inline int pair_search_range(const sph_pos *restrict cx, const sph_pos *r
     const __m512d vlim = _mm512_set1_pd(fourh2), vmin = _mm512_set1_pd(1.e-18);
     const __m256i vi = _mm256_set1_epi32(i);
     for (int jj = j0; jj < j1; jj += 8) {
-        const int left = j1 - jj;
-        const __mmask8 valid = left >= 8 ? (__mmask8)0xff : (__mmask8)((1u << left) - 1);
-        const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(valid, cx + jj));
-        const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(valid, cz + jj));
-        const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
-        __mmask8 m = _mm512_mask_cmp_pd_mask(valid, r2, vlim, _CMP_LT_OQ);
-        m = _mm512_mask_cmp_pd_mask(m, r2, vmin, _CMP_GT_OQ);
+        __mmask8 valid;
+        __m512d dx, dz;
+        const __mmask8 m =
+            pair_search_test8(cx, cz, jj, j1, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
+        (void)dx;
+        (void)dz;
         /* compress in a register, then a plain store: the compressing
          * store to memory is slow on some cores */
         const __m256i vj = _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));

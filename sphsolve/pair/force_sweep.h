@@ -132,13 +132,10 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
     if (when)                                                                                     \
         FORCE_PUT_##how(name);
     for (int jj = j0; jj < j1; jj += 8) {
-        const int left = j1 - jj;
-        const __mmask8 valid = left >= 8 ? (__mmask8)0xff : (__mmask8)((1u << left) - 1);
-        const __m512d dx = _mm512_sub_pd(vxi, _mm512_maskz_loadu_pd(valid, cx + jj));
-        const __m512d dz = _mm512_sub_pd(vzi, _mm512_maskz_loadu_pd(valid, cz + jj));
-        const __m512d r2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dz, dz));
-        __mmask8 m = _mm512_mask_cmp_pd_mask(valid, r2, vlim, _CMP_LT_OQ);
-        m = _mm512_mask_cmp_pd_mask(m, r2, vmin, _CMP_GT_OQ);
+        __mmask8 valid;
+        __m512d dx, dz;
+        const __mmask8 m =
+            pair_search_test8(cx, cz, jj, j1, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
         if (!m)
             continue;
         const __m256i vj =
