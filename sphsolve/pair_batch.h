@@ -39,7 +39,8 @@ struct pair_batch {
     _Alignas(64) int j[SPH_BATCH_CAP + 8];
     _Alignas(64) sph_pos drx[SPH_BATCH_CAP + 8];
     _Alignas(64) sph_pos drz[SPH_BATCH_CAP + 8];
-    _Alignas(64) sph_real wab[SPH_BATCH_LD], frx[SPH_BATCH_LD], frz[SPH_BATCH_LD]; /* kernel pass */
+    _Alignas(64) sph_real wab[SPH_BATCH_LD];                   /* the filters' kernel pass */
+    _Alignas(64) sph_real frx[SPH_BATCH_LD], frz[SPH_BATCH_LD]; /* grad W, for the repulsive walls */
     _Alignas(64) sph_real in[SPH_BATCH_INPUTS][SPH_BATCH_LD];
     _Alignas(64) sph_real ti[SPH_BATCH_TERMS][SPH_BATCH_LD];
     _Alignas(64) sph_real tj[SPH_BATCH_TERMS][SPH_BATCH_LD];

@@ -1,7 +1,8 @@
-/* The kernel pass of a batch (pair_batch.h): W and grad_i W of every pair
- * from its separation, vectorised, into b->wab, b->frx, b->frz. One loop
- * per kernel of SPH_KERNEL_LIST; the kernel is chosen once per batch, so
- * the sweeps around it are compiled once, not once per kernel. */
+/* The kernel pass of the density filters' batches (pair_batch.h): W of
+ * every pair from its separation, vectorised, into b->wab (the force sweep
+ * evaluates its kernel inside its terms pass). One loop per kernel of
+ * SPH_KERNEL_LIST; the kernel is chosen once per batch, so the sweeps
+ * around it are compiled once, not once per kernel. */
 #ifndef SPH_PAIR_KERNEL_H
 #define SPH_PAIR_KERNEL_H
 
@@ -18,9 +19,9 @@
             const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
             sph_real w, fx, fz;                                                                   \
             kernel_##name(k, rr2, drx, drz, &w, &fx, &fz);                                        \
+            (void)fx;                                                                             \
+            (void)fz;                                                                             \
             b->wab[q] = w;                                                                        \
-            b->frx[q] = fx;                                                                       \
-            b->frz[q] = fz;                                                                       \
         }                                                                                         \
     }
 SPH_KERNEL_LIST(SPH_OPTION_EACH, PAIR_KERNEL_PASS)
