@@ -43,7 +43,7 @@
 #define SPH_VISCOSITY_LIST(X, a)                                                                  \
     X(a, ARTIFICIAL, artificial, 1, "artificial (Monaghan)", YES)                                 \
     X(a, LAMINAR, laminar, 2, "laminar", YES)                                                      \
-    X(a, LAMINAR_SPS, laminar_sps, 3, "laminar + sub-particle-scale turbulence", NO)
+    X(a, LAMINAR_SPS, laminar_sps, 3, "laminar + sub-particle-scale turbulence", YES)
 
 #define SPH_EOS_LIST(X, a)                                                                        \
     X(a, TAIT, tait, 1, "Tait", YES)                                                              \

@@ -16,8 +16,10 @@ set(SPH_SOLVER_SOURCES
     timestep.c
     boundary/dbc.c
     boundary/normals.c
+    viscosity/sps_stress.c
     objects/objects.c
     objects/gate.c
+    objects/paddle.c
     filter/filter_shepard.c
     filter/filter_mls.c
     integrator/stages.c

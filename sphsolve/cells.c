@@ -1,5 +1,7 @@
 #include "cells.h"
 
+#include "objects/objects.h"
+
 #include "interaction.h"
 #include "parallel.h"
 #include "particles.h"
@@ -115,6 +117,7 @@ static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
     xmin = xmin - R(0.1) * k->h;
     zmax = zmax + R(0.1) * k->h;
     zmin = zmin - R(0.1) * k->h;
+    xmin = objects_grid_xmin(run, xmin);
     run->zmax_ini = zmax;
     run->xtrash = R(2.0) * xmax;
     run->ztrash = R(0.0);

@@ -46,6 +46,11 @@ void interaction_forces(struct sph_run *run)
         p->ux[i] = p->wx[i] = 0;
         p->ate[i] = 0;
     }
+    if (p->dudx) {
+        SPH_PARALLEL_FOR
+        for (size_t i = 0; i < n; i++)
+            p->dudx[i] = p->dudz[i] = p->dwdx[i] = p->dwdz[i] = 0;
+    }
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;

@@ -17,6 +17,8 @@
 #include "boundary/normals.h"
 #include "io_normals.h"
 #include "objects/objects.h"
+#include "objects/paddle.h"
+#include "io_paddle_motion.h"
 #include "options_table.h"
 #include "particles.h"
 #include "resume.h"
@@ -207,6 +209,141 @@ static enum sph_status read_optional(struct sph_run *run, const char *name, char
     return st;
 }
 
+/* One paddle of `wavemakers` (or `wavemaker`) as a moving object. */
+static enum sph_status add_paddle(struct sph_run *run, const struct sph_wavemaker_file *w,
+                                  const char *path, size_t which, struct sph_err *err)
+{
+    const struct sph_params *k = &run->par;
+    if (w->first < k->nbf + 1 || w->last > k->nb || w->first > w->last)
+        return sph_fail(err, SPH_EINPUT,
+                        "%s: paddle %zu: nwavemaker_ini..nwavemaker_end: expected a range within "
+                        "the moving boundaries %d..%d, got '%d..%d'",
+                        path, which, k->nbf + 1, k->nb, w->first, w->last);
+    if (w->type < 1 || w->type > 3)
+        return sph_fail(err, SPH_EINPUT,
+                        "%s: paddle %zu: i_paddleType: expected 1 (piston), 2 (piston-flap) or 3 "
+                        "(prescribed motion), got '%d'",
+                        path, which, w->type);
+    if (w->type != 3 && w->nfreq < 1)
+        return sph_fail(err, SPH_EINPUT,
+                        "%s: paddle %zu: Nfreq: expected at least one wave component for a %s, "
+                        "got %d",
+                        path, which, w->type == 1 ? "piston" : "piston-flap", w->nfreq);
+    for (int f = 0; w->type != 3 && f < w->nfreq; f++)
+        if (!(w->freq[f].period > 0))
+            return sph_fail(err, SPH_EINPUT,
+                            "%s: paddle %zu: Period of component %d: expected a period > 0 s, "
+                            "got '%g'",
+                            path, which, f + 1, (double)w->freq[f].period);
+    struct sph_object o = {.kind = OBJECT_PADDLE, .first = w->first, .last = w->last};
+    struct sph_paddle *d = &o.u.paddle;
+    d->type = w->type;
+    d->x_centre = (sph_real)w->x_centre;
+    d->swl = (sph_real)w->swl;
+    d->flap_length = (sph_real)w->flap_length;
+    d->stroke = (sph_real)w->stroke;
+    d->nfreq = w->nfreq;
+    const size_t m = (size_t)w->nfreq + 2, np = (size_t)(w->last - w->first + 1);
+    d->amp = calloc(3 * m, sizeof *d->amp);
+    d->x0 = malloc(np * sizeof *d->x0);
+    enum sph_status st = SPH_OK;
+    if (!d->amp || !d->x0) {
+        st = sph_fail(err, SPH_EFAIL, "out of memory");
+        goto fail;
+    }
+    d->period = d->amp + m;
+    d->t_start = d->period + m;
+    for (int f = 1; f <= w->nfreq; f++) {
+        d->amp[f] = (sph_real)w->freq[f - 1].amplitude;
+        d->period[f] = (sph_real)w->freq[f - 1].period;
+        d->t_start[f] = (sph_real)w->freq[f - 1].t_initial;
+    }
+    if (w->nfreq >= 1) {
+        d->amp[m - 1] = d->amp[m - 2];
+        d->period[m - 1] = d->period[m - 2];
+    }
+    d->t_start[m - 1] = R(100.0) * k->tmax;
+    d->ind = 0;
+    d->ind1 = 1;
+    for (size_t i = 0; i < np; i++)
+        d->x0[i] = run->p.x[run->p.slot[(size_t)w->first - 1 + i]];
+    if (w->type == 3) {
+        char *mpath = sph_path_join(run->dir, w->file_name), *text = NULL;
+        size_t len = 0;
+        struct sph_paddle_motion mo = {0};
+        if (!mpath)
+            st = sph_fail(err, SPH_EFAIL, "out of memory");
+        if (!st && (st = sph_read_file(mpath, &text, &len, err)))
+            sph_err_prefix(err, "%s: paddle %zu: paddle_fileName names its motion file", path,
+                           which);
+        if (!st)
+            st = io_paddle_motion_read(text, len, mpath, &mo, err);
+        if (!st && !(d->motion_t = malloc(3 * mo.n * sizeof *d->motion_t)))
+            st = sph_fail(err, SPH_EFAIL, "out of memory for %zu paddle records", mo.n);
+        if (!st) {
+            d->motion_n = mo.n;
+            d->motion_x = d->motion_t + mo.n;
+            d->motion_u = d->motion_x + mo.n;
+            for (size_t r = 0; r < mo.n; r++) {
+                d->motion_t[r] = (sph_real)mo.t[r];
+                d->motion_x[r] = (sph_real)mo.x[r];
+                d->motion_u[r] = (sph_real)mo.u[r];
+            }
+        }
+        io_paddle_motion_free(&mo);
+        free(text);
+        free(mpath);
+        if (st)
+            goto fail;
+    }
+    if ((st = objects_add(run, &o, err)))
+        goto fail;
+    return SPH_OK;
+fail:
+    paddle_free(&o);
+    return st;
+}
+
+/* The paddles: sphysics-c's `wavemakers` (every paddle) where sphgen wrote
+ * it, else the legacy's `wavemaker` (its first). */
+static enum sph_status load_paddles(struct sph_run *run, struct sph_err *err)
+{
+    char *text, *path;
+    size_t len, n = 0;
+    struct sph_wavemaker_file *w = NULL, one;
+    enum sph_status st = read_optional(run, "wavemakers", &text, &len, &path, err);
+    if (!st && text) {
+        st = io_wavemakers_read(text, len, path, &w, &n, err);
+        for (size_t i = 0; !st && i < n; i++)
+            st = add_paddle(run, &w[i], path, i + 1, err);
+        io_wavemakers_free(w, n);
+        free(text);
+        free(path);
+        return st;
+    }
+    free(path);
+    if (st)
+        return st;
+    if ((st = read_optional(run, "wavemaker", &text, &len, &path, err)) || !text) {
+        free(path);
+        return st;
+    }
+    st = io_wavemaker_read(text, len, path, &one, err);
+    if (!st) {
+        if (one.flag == 1 && !one.present)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: wavemaker flag: 1 asks for a paddle, but no paddle block "
+                          "follows",
+                          path);
+        else if (one.flag == 1)
+            st = add_paddle(run, &one, path, 1, err);
+        io_wavemaker_free(&one);
+    }
+    free(text);
+    free(path);
+    return st;
+}
+
 static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
 {
     char *text, *path;
@@ -240,21 +377,7 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
     if (st)
         return st;
 
-    if ((st = read_optional(run, "wavemaker", &text, &len, &path, err)))
-        goto out;
-    if (text) {
-        struct sph_wavemaker_file w;
-        st = io_wavemaker_read(text, len, path, &w, err);
-        if (!st && w.flag == 1)
-            st = sph_fail(err, SPH_EINPUT,
-                          "%s:1: wavemaker flag: expected 0 (wavemakers are not implemented "
-                          "yet), got '1'",
-                          path);
-        io_wavemaker_free(&w);
-        free(text);
-    }
-    free(path);
-    if (st)
+    if ((st = load_paddles(run, err)))
         return st;
 
     if ((st = read_optional(run, "Tsunami_Landslide.txt", &text, &len, &path, err)))
@@ -408,6 +531,8 @@ static enum sph_status load_particles(struct sph_run *run, int number, struct sp
     free(h5);
     if (!st)
         st = particles_alloc(&run->p, in.n, err);
+    if (!st && SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
+        st = particles_alloc_sps(&run->p, err);
     struct sph_particles *p = &run->p;
     for (size_t i = 0; !st && i < in.n; i++) {
         p->x[i] = (sph_pos)in.col[PART_X][i];

@@ -22,8 +22,8 @@
 /* per pair: the inputs pass 1a gathers, and the terms pass 1b writes
  * for each of the two particles (pair/pair_terms.h: PAIR_INPUTS,
  * PAIR_TERMS, checked there) */
-#define SPH_BATCH_INPUTS 8
-#define SPH_BATCH_TERMS 8
+#define SPH_BATCH_INPUTS 13
+#define SPH_BATCH_TERMS 14
 
 /* 128 pairs: 27 KB, which stays in the first-level cache together with the
  * particles a row of cells touches */

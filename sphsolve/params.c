@@ -29,6 +29,12 @@ void params_derive(struct sph_run *run)
     k->one_over_2h = R(1.0) / (R(2.0) * k->h);
     k->h2 = k->h * k->h;
     k->fourh2 = R(4.) * k->h2;
+    /* Smagorinsky (0.12 dp)^2 and Blin's (2/3) 0.0066 dp^2, dp half the
+     * lattice diagonal */
+    const sph_real dp = r_sqrt(k->dx0 * k->dx0 + k->dz0 * k->dz0) / R(2.0);
+    k->smag = (R(0.12) * dp) * (R(0.12) * dp);
+    k->two_thirds = R(2.0) / R(3.0);
+    k->blin_const = k->two_thirds * R(0.0066) * dp * dp;
     kernel_init(k, SPH_OPT(run, kernel), pi);
     sph_real eta = R(0.1) * k->h;
     k->eta2 = eta * eta;

@@ -7,6 +7,8 @@
 #define REAL_FIELDS(X)                                                                            \
     X(u) X(w) X(uo) X(wo) X(rho) X(rhoo) X(p) X(cs) X(m) X(pvol) X(pr) X(te) X(teo) X(ax) X(az)   \
     X(ar) X(ate) X(ux) X(wx)
+/* allocated by particles_alloc_sps only */
+#define SPS_FIELDS(X) X(dudx) X(dudz) X(dwdx) X(dwdz) X(txx) X(txz) X(tzz)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -34,11 +36,28 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
     return SPH_OK;
 }
 
+enum sph_status particles_alloc_sps(struct sph_particles *p, struct sph_err *err)
+{
+    size_t k = p->n ? p->n : 1;
+    int bad = 0;
+#define ALLOC(f)                                                                                  \
+    if (!p->f)                                                                                    \
+        p->f = calloc(k, sizeof *p->f);                                                           \
+    bad |= p->f == NULL;
+    SPS_FIELDS(ALLOC)
+#undef ALLOC
+    if (bad)
+        return sph_fail(err, SPH_EFAIL, "out of memory for the turbulence stresses of %zu particles",
+                        p->n);
+    return SPH_OK;
+}
+
 void particles_free(struct sph_particles *p)
 {
 #define FREE(f) free(p->f);
     POS_FIELDS(FREE)
     REAL_FIELDS(FREE)
+    SPS_FIELDS(FREE)
 #undef FREE
     free(p->flag);
     free(p->id);
@@ -80,6 +99,11 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
 #define PERM_REAL(f) permute_real(p->f, p->scratch, first, m, order);
     POS_FIELDS(PERM_POS)
     REAL_FIELDS(PERM_REAL)
+#define PERM_OPTIONAL(f)                                                                          \
+    if (p->f)                                                                                     \
+        permute_real(p->f, p->scratch, first, m, order);
+    SPS_FIELDS(PERM_OPTIONAL)
+#undef PERM_OPTIONAL
 #undef PERM_POS
 #undef PERM_REAL
     permute_int(p->flag, p->scratch, first, m, order);

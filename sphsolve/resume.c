@@ -28,6 +28,9 @@
 #define RESUME_POS_FIELDS(X) X(x) X(z)
 #define RESUME_REAL_FIELDS(X) X(u) X(w) X(rho) X(p) X(cs) X(m) X(pvol) X(te)
 #define RESUME_INT_FIELDS(X) X(flag) X(id)
+/* fields that only some options allocate (NULL otherwise): in the snapshot
+ * when allocated, and required in it when the case allocates them */
+#define RESUME_SPS_FIELDS(X) X(txx) X(txz) X(tzz)
 
 #define OFFSET(f) offsetof(struct sph_run, f),
 static const size_t real_at[] = {RESUME_REALS(OFFSET)};
@@ -121,6 +124,9 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err)
     RESUME_POS_FIELDS(PUT_POS)
     RESUME_REAL_FIELDS(PUT_REAL)
     RESUME_INT_FIELDS(PUT_INT)
+    if (p->txx) {
+        RESUME_SPS_FIELDS(PUT_REAL)
+    }
 #undef PUT_POS
 #undef PUT_REAL
 #undef PUT_INT
@@ -273,6 +279,10 @@ enum sph_status resume_read(struct sph_run *run, int *found, struct sph_err *err
     RESUME_POS_FIELDS(GET_POS)
     RESUME_REAL_FIELDS(GET_REAL)
     RESUME_INT_FIELDS(GET_INT)
+    if (!st && SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS) {
+        st = particles_alloc_sps(p, err);
+        RESUME_SPS_FIELDS(GET_REAL)
+    }
 #undef GET_POS
 #undef GET_REAL
 #undef GET_INT

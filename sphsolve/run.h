@@ -38,6 +38,8 @@ struct sph_params {
     sph_real adh;        /* W(0), the self contribution */
     sph_real od_wdeltap; /* 1/W(dp) of the tensile correction */
     int tensile;         /* Gaussian and cubic kernels apply it */
+    /* the sub-particle-scale model (SOLVER_SPEC.md §1.3 item 11) */
+    sph_real smag, two_thirds, blin_const;
 };
 
 /* Particles, 0-based arrays; particle k of the legacy numbering is [k-1]. */
@@ -50,6 +52,12 @@ struct sph_particles {
     /* accumulated in the interaction sweep; the integrator's rates are
      * formed from them on the fly (rates.h) */
     sph_real *ax, *az, *ar, *ate, *ux, *wx;
+    /* only with the sub-particle-scale viscosity (NULL otherwise): the
+     * velocity gradients the sweep accumulates (CSPH: sum_j V_j (u_j - u_i)
+     * grad_i W), and the stresses tau/rho formed from them after each sweep
+     * for the next one (viscosity/sps_stress.c) */
+    sph_real *dudx, *dudz, *dwdx, *dwdz;
+    sph_real *txx, *txz, *tzz;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is
@@ -66,7 +74,7 @@ struct sph_particles {
  * search gathers the pair inputs as it tests candidates
  * (pair/force_sweep.h; their values: pair/pair_terms.h VIEW_VALUE_*). A
  * body keeps the first n of them that its inputs need. */
-#define SPH_VIEW_LIST(X) X(U) X(W) X(RHO) X(CS) X(PR) X(M) X(TR)
+#define SPH_VIEW_LIST(X) X(U) X(W) X(RHO) X(CS) X(PR) X(M) X(TR) X(TXX) X(TXZ) X(TZZ) X(PVOL)
 enum {
 #define SPH_VIEW_ENUM(f) VIEW_##f,
     SPH_VIEW_LIST(SPH_VIEW_ENUM)
@@ -101,11 +109,26 @@ struct sph_gate {
     sph_real vx, vz, t_start; /* file `gate` */
 };
 
+/* A wavemaker paddle (objects/paddle.h). The components are indexed
+ * 1..nfreq as in the file, with a zero component 0 and a copy of the last
+ * one at nfreq + 1 that starts at 100 tmax, as the legacy sets them up. */
+struct sph_paddle {
+    int type; /* 1 piston, 2 piston-flap, 3 prescribed motion */
+    sph_real x_centre, swl, flap_length, stroke;
+    int nfreq;
+    sph_real *amp, *period, *t_start; /* [0 .. nfreq + 1], one allocation */
+    int ind, ind1;                    /* the piston's current components */
+    sph_pos *x0;                      /* the particles' x at start-up (piston) */
+    size_t motion_n;                  /* type 3: the table (one allocation) */
+    sph_real *motion_t, *motion_x, *motion_u;
+};
+
 struct sph_object {
     int kind; /* enum sph_object_kind */
     int first, last;
     union {
         struct sph_gate gate;
+        struct sph_paddle paddle;
     } u;
 };
 

@@ -42,6 +42,7 @@ typedef float sph_real;
 #define r_fabs fabsf
 #define r_cos cosf
 #define r_sin sinf
+#define r_tanh tanhf
 #if SPH_POS_DOUBLE
 typedef double sph_pos;
 #else
@@ -58,6 +59,7 @@ typedef double sph_pos;
 #define r_fabs fabs
 #define r_cos cos
 #define r_sin sin
+#define r_tanh tanh
 #endif
 
 /* functions of the pair loops: always inlined, so that each sweep compiles

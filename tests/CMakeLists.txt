@@ -82,6 +82,7 @@ sph_test_program(test_neighbours LABEL unit LIBS sphsolver)
 sph_test_program(test_pair_hand LABEL unit LIBS sphsolver)
 sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 sph_test_program(test_monaghan LABEL unit LIBS sphsolver)
+sph_test_program(test_sps LABEL unit LIBS sphsolver)
 sph_test_program(test_normals LABEL unit LIBS sphsolver)
 
 add_executable(check_hydrostatic check_hydrostatic.c)
@@ -278,12 +279,20 @@ sph_test(legacy_exact_trace LABEL agreement
 sph_test(legacy_exact_trace_option LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1-trace traceopt)
-# label long: whole runs, byte for byte (Case1 to 3 s, Case2 to 1.2 s); every
-# legacy-exact case joins here as it lands
-foreach(c 1 2)
+# Case3 (repulsive walls, symplectic, laminar + SPS, cubic, Shepard, a flap
+# paddle; positions in double precision) to its first two outputs
+sph_test(legacy_exact_Case3 LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case3/Case3.txt ${SPH_LEGACY_DIR}/runs/Case3-t1 window 0.101)
+# label long: whole runs, byte for byte (Case1 to 3 s, Case2 to 1.2 s, Case3 to
+# 1 s); every legacy-exact case joins here as it lands
+foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0")
+  list(GET r 0 c)
+  list(GET r 1 ref)
+  list(GET r 2 tmax)
   sph_test(legacy_exact_whole_Case${c} LABEL long
            COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
-                   ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/Case${c} whole)
+                   ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/${ref} whole ${tmax})
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
 # ---- reliability: exact resume after SIGKILL, output that cannot be written

@@ -34,22 +34,22 @@ int main(void)
     CHECK((drx * (p->u[0] - p->u[1]) + drz * (p->w[0] - p->w[1])) > 0);
     const sph_real frx = (sph_real)-4.57e-2, frz = (sph_real)4.57e-2, wab = (sph_real)0.05;
     struct pair_acc acc;
-    pair_acc_load(p, 0, &acc);
+    pair_acc_load(p, 0, &acc, PAIR_GROUP_BASE);
     sph_real in[PAIR_INPUTS], ti[PAIR_TERMS], tj[PAIR_TERMS];
     const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
-    const int tensile = run.par.tensile;
+    PAIR_WHEN_DECLARE(&run);
     PAIR_GATHER(PAIR_DYNAMIC_INPUTS, p, 0, 1, in, 1);
     const struct pair_geom g = {drx, drz, rr2, wab, frx, frz};
     struct pair_io io = {in, ti, tj, 1};
     const sph_real vdt = pair_dynamic_terms(&run.par, tensile, VISCOSITY_ARTIFICIAL, &g, &io);
     CHECK(vdt > 0);
     CHECK_NEAR(ti[TERM_AX_V], 0, 0); /* receding: no artificial viscosity */
-    pair_acc_add_i(&acc, ti, 1);
-    pair_acc_store(p, 0, &acc);
+    pair_acc_add_i(&acc, ti, 1, PAIR_GROUP_BASE);
+    pair_acc_store(p, 0, &acc, PAIR_GROUP_BASE);
     struct pair_acc aj;
-    pair_acc_load(p, 1, &aj);
-    pair_acc_add_j(&aj, tj, 1);
-    pair_acc_store(p, 1, &aj);
+    pair_acc_load(p, 1, &aj, PAIR_GROUP_BASE);
+    pair_acc_add_j(&aj, tj, 1, PAIR_GROUP_BASE);
+    pair_acc_store(p, 1, &aj, PAIR_GROUP_BASE);
     printf("a_i = (%.4f, %.4f), a_j = (%.4f, %.4f)\n", (double)p->ax[0], (double)p->az[0],
            (double)p->ax[1], (double)p->az[1]);
     CHECK_NEAR(p->ax[0], 9.14e-2, 5e-5);
@@ -97,8 +97,8 @@ int main(void)
     struct pair_io iol = {in, ti, tj, 1};
     (void)pair_dynamic_terms(&run.par, tensile, VISCOSITY_LAMINAR, &gl, &iol);
     struct pair_acc li = {0}, lj = {0};
-    pair_acc_add_i(&li, ti, 1);
-    pair_acc_add_j(&lj, tj, 1);
+    pair_acc_add_i(&li, ti, 1, PAIR_GROUP_BASE);
+    pair_acc_add_j(&lj, tj, 1, PAIR_GROUP_BASE);
     printf("laminar: a_v,i = (%.6e, %.6e), de_i/dt = %.6e\n", (double)-ti[TERM_AX_V],
            (double)-ti[TERM_AZ_V], (double)ti[TERM_TE]);
     CHECK_NEAR(-ti[TERM_AX_V], 4.48039e-3, 1e-8);

@@ -20,7 +20,8 @@
 struct monaghan_wall {
     sph_real xn, zn, xt, zt;
     sph_real d_prev, d_next;
-    sph_real z, u, w;
+    sph_pos z; /* in position precision: the depth weight is formed in it */
+    sph_real u, w;
 };
 
 /* (drx, drz) = r_f - r_b, (dux, duz) = v_f - v_b; cs_f and z_f: the fluid
@@ -50,7 +51,8 @@ SPH_PAIR_FN void monaghan_force(const struct sph_params *k, const struct monagha
               k->one_over_h;
     else
         app = R(0.01) * (cs_f * cs_f * k->one_over_beta_coef2) * k->one_over_h;
-    sph_real eps_z = r_fabs(R(1.0) - b->z / k->h_swl);
+    const sph_pos depth = R(1.0) - b->z / k->h_swl;
+    sph_real eps_z = (sph_real)(depth < 0 ? -depth : depth);
     const sph_real dyn = (b->u * b->u + b->w * b->w) / (R(2.0) * r_fabs(k->grz) * k->h_swl);
     if (eps_z > R(1.0) - R(0.02))
         eps_z = R(1.0);

@@ -50,25 +50,30 @@ void normals_update(struct sph_run *run, size_t first, size_t last)
         /* the walls are in case order; the particles in storage order */
         const size_t im = (size_t)w->prev[i], ip = (size_t)w->next[i];
         const size_t si = (size_t)p->slot[i], sm = (size_t)p->slot[im], sp = (size_t)p->slot[ip];
-        sph_pos xp, zp, xn, zn; /* the previous and the next point */
-        if (ip == i) {          /* the end of a wall: mirror the previous point */
-            xp = p->x[sm];
-            zp = p->z[sm];
-            xn = p->x[si] + (p->x[si] - p->x[sm]);
-            zn = p->z[si] + (p->z[si] - p->z[sm]);
+        /* in working precision throughout, positions included (the
+         * legacy's locals are default reals whatever its position kind) */
+        const sph_real xi = (sph_real)p->x[si], zi = (sph_real)p->z[si];
+        const sph_real xm = (sph_real)p->x[sm], zm = (sph_real)p->z[sm];
+        const sph_real xq = (sph_real)p->x[sp], zq = (sph_real)p->z[sp];
+        sph_real xp, zp, xn, zn; /* the previous and the next point */
+        if (ip == i) {           /* the end of a wall: mirror the previous point */
+            xp = xm;
+            zp = zm;
+            xn = xi + (xi - xm);
+            zn = zi + (zi - zm);
         } else if (im == i) { /* the start: mirror the next point */
-            xn = p->x[sp];
-            zn = p->z[sp];
-            xp = p->x[si] - (p->x[sp] - p->x[si]);
-            zp = p->z[si] - (p->z[sp] - p->z[si]);
+            xn = xq;
+            zn = zq;
+            xp = xi - (xq - xi);
+            zp = zi - (zq - zi);
         } else {
-            xp = p->x[sm];
-            zp = p->z[sm];
-            xn = p->x[sp];
-            zn = p->z[sp];
+            xp = xm;
+            zp = zm;
+            xn = xq;
+            zn = zq;
         }
-        const sph_real fx = (sph_real)(xn - p->x[si]), fz = (sph_real)(zn - p->z[si]);
-        const sph_real bx = (sph_real)(p->x[si] - xp), bz = (sph_real)(p->z[si] - zp);
+        const sph_real fx = xn - xi, fz = zn - zi;
+        const sph_real bx = xi - xp, bz = zi - zp;
         const sph_real dx = fx + bx, dz = fz + bz;
         const sph_real rb = r_sqrt(dx * dx + dz * dz);
         /* a particle alone on its wall has no direction: no wall force

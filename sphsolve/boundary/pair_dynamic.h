@@ -8,12 +8,13 @@
 #ifndef SPH_PAIR_DYNAMIC_H
 #define SPH_PAIR_DYNAMIC_H
 
+#include "../gradients/gradients_term.h"
 #include "../pressure/pressure_term.h"
 #include "../rates/rates_term.h"
 #include "../viscosity/viscosity.h"
 
 /* what the body reads (X(arg, INPUT, VIEW, how, when): pair_terms.h);
- * `tensile` is the kernel's flag, a constant in each instantiation */
+ * `tensile`, `sps` and `grad` are the run's (PAIR_WHEN_DECLARE) */
 #define PAIR_DYNAMIC_INPUTS(X, a)                                                                 \
     X(a, DUX, U, SUB, 1)                                                                          \
     X(a, DUZ, W, SUB, 1)                                                                          \
@@ -22,7 +23,12 @@
     X(a, PR_SUM, PR, ADD, 1)                                                                      \
     X(a, TENSILE, TR, ADD, tensile)                                                               \
     X(a, MI, M, I, 1)                                                                             \
-    X(a, MJ, M, J, 1)
+    X(a, MJ, M, J, 1)                                                                             \
+    X(a, TXX_SUM, TXX, ADD, sps)                                                                  \
+    X(a, TXZ_SUM, TXZ, ADD, sps)                                                                  \
+    X(a, TZZ_SUM, TZZ, ADD, sps)                                                                  \
+    X(a, VI, PVOL, I, grad)                                                                       \
+    X(a, VJ, PVOL, J, grad)
 
 /* All terms of one pair; returns v.r/(r^2 + eta^2) of a receding pair for
  * the time step (0 for approaching pairs: they cannot raise the maximum,
@@ -31,6 +37,8 @@ SPH_PAIR_FN sph_real pair_dynamic_terms(const struct sph_params *k, int tensile,
                                         const struct pair_geom *g, struct pair_io *c)
 {
     const sph_real p_v = pressure_term(k, tensile, g, c);
+    if (viscosity_needs_gradients(viscosity))
+        gradients_term(g, c);
     const struct pair_work visc = viscosity_term(k, viscosity, g, c);
     rates_term(g, c, p_v, visc);
     const sph_real dot = (sph_real)(g->drx * PAIR_IN(c, DUX) + g->drz * PAIR_IN(c, DUZ));

@@ -26,7 +26,7 @@ static inline void pair_wall_of(const struct sph_run *run, int b, struct monagha
     const struct sph_particles *p = &run->p;
     const int k = p->id[b];
     *w = (struct monaghan_wall){s->xn[k],     s->zn[k],     s->xt[k], s->zt[k],
-                                s->d_prev[k], s->d_next[k], (sph_real)p->z[b], p->u[b], p->w[b]};
+                                s->d_prev[k], s->d_next[k], p->z[b], p->u[b], p->w[b]};
 }
 
 /* The pairs of batch b with a boundary particle (storage slots below nb),
@@ -46,13 +46,14 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         const sph_pos drx = b->drx[q], drz = b->drz[q];
         const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
         const sph_real dux = PAIR_IN(&c, DUX), duz = PAIR_IN(&c, DUZ);
-        const sph_real rgrad = (sph_real)(drx * b->frx[q] + drz * b->frz[q]);
+        /* in position precision, as the legacy's mixed expression */
+        const sph_pos rgrad = drx * b->frx[q] + drz * b->frz[q];
         struct monaghan_wall w;
         sph_real fx, fz;
         if (j < nb) { /* fluid i, boundary j */
             pair_wall_of(run, j, &w);
             monaghan_force(k, &w, drx, drz, dux, duz, p->cs[i], p->z[i], &fx, &fz);
-            const sph_real temp = p->pvol[i] * k->visc_wall * (rgrad / (rr2 + k->eta2));
+            const sph_real temp = (sph_real)(p->pvol[i] * k->visc_wall * (rgrad / (rr2 + k->eta2)));
             PAIR_TI(&c, AX_P) = -fx;
             PAIR_TI(&c, AZ_P) = -fz;
             PAIR_TI(&c, AX_V) = -(temp * dux);
@@ -60,7 +61,7 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         } else { /* boundary i, fluid j */
             pair_wall_of(run, i, &w);
             monaghan_force(k, &w, -drx, -drz, -dux, -duz, p->cs[j], p->z[j], &fx, &fz);
-            const sph_real temp = p->pvol[j] * k->visc_wall * (rgrad / (rr2 + k->eta2));
+            const sph_real temp = (sph_real)(p->pvol[j] * k->visc_wall * (rgrad / (rr2 + k->eta2)));
             PAIR_TJ(&c, AX_P) = fx;
             PAIR_TJ(&c, AZ_P) = fz;
             PAIR_TJ(&c, AX_V) = -(temp * dux);

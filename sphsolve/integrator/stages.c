@@ -5,6 +5,7 @@
 #include "../interaction.h"
 #include "../parallel.h"
 #include "../timestep.h"
+#include "../viscosity/sps_stress.h"
 
 enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
 {
@@ -14,6 +15,8 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     if (st)
         return st;
     interaction_forces(run);
+    if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
+        sps_stresses(run);
     return SPH_OK;
 }
 

@@ -7,5 +7,11 @@
 #include "../run.h"
 
 void gate_move(struct sph_run *run, struct sph_object *o);
+static inline void gate_free(struct sph_object *o) { (void)o; }
+static inline sph_real gate_grid_xmin(const struct sph_object *o, sph_real xmin)
+{
+    (void)o;
+    return xmin;
+}
 
 #endif

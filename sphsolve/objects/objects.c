@@ -3,6 +3,7 @@
 #include <stdlib.h>
 
 #include "gate.h"
+#include "paddle.h"
 
 enum sph_status objects_add(struct sph_run *run, const struct sph_object *o, struct sph_err *err)
 {
@@ -22,6 +23,17 @@ enum sph_status objects_add(struct sph_run *run, const struct sph_object *o, str
 
 void objects_free(struct sph_run *run)
 {
+    for (size_t k = 0; k < run->objects.n; k++) {
+        struct sph_object *o = &run->objects.v[k];
+        switch (o->kind) {
+#define SPH_OBJECT_FREE(KIND, name, words)                                                        \
+    case OBJECT_##KIND:                                                                           \
+        name##_free(o);                                                                           \
+        break;
+            SPH_OBJECT_KINDS(SPH_OBJECT_FREE)
+#undef SPH_OBJECT_FREE
+        }
+    }
     free(run->objects.v);
     run->objects = (struct sph_objects){0};
 }
@@ -39,6 +51,22 @@ void objects_move(struct sph_run *run)
 #undef SPH_OBJECT_MOVE
         }
     }
+}
+
+sph_real objects_grid_xmin(const struct sph_run *run, sph_real xmin)
+{
+    for (size_t k = 0; k < run->objects.n; k++) {
+        const struct sph_object *o = &run->objects.v[k];
+        switch (o->kind) {
+#define SPH_OBJECT_XMIN(KIND, name, words)                                                        \
+    case OBJECT_##KIND:                                                                           \
+        xmin = name##_grid_xmin(o, xmin);                                                         \
+        break;
+            SPH_OBJECT_KINDS(SPH_OBJECT_XMIN)
+#undef SPH_OBJECT_XMIN
+        }
+    }
+    return xmin;
 }
 
 const char *objects_kind_words(enum sph_object_kind kind)

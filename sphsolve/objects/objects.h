@@ -3,14 +3,17 @@
  * (floating bodies). A run holds a list of them; each kind is a row of
  * SPH_OBJECT_KINDS with its own motion function <name>_move, so the
  * integrators move every object with one call (objects_move) and a new
- * kind adds a row and a file, touching no integrator. */
+ * kind adds a row and a file, touching no integrator. Each kind has
+ *   <name>_move(run, o)            its motion, after a step
+ *   <name>_free(o)                 frees what the object owns
+ *   <name>_grid_xmin(o, xmin)      the left edge of the cell grid it needs */
 #ifndef SPH_OBJECTS_H
 #define SPH_OBJECTS_H
 
 #include "../run.h"
 
 /* X(KIND, name, "words") */
-#define SPH_OBJECT_KINDS(X) X(GATE, gate, "moving gate")
+#define SPH_OBJECT_KINDS(X) X(GATE, gate, "moving gate") X(PADDLE, paddle, "wavemaker paddle")
 
 enum sph_object_kind {
 #define SPH_OBJECT_ENUM(KIND, name, words) OBJECT_##KIND,
@@ -23,6 +26,8 @@ enum sph_object_kind {
  * memory. */
 enum sph_status objects_add(struct sph_run *run, const struct sph_object *o, struct sph_err *err);
 void objects_free(struct sph_run *run);
+/* the cell grid's left edge, widened where an object's motion needs */
+sph_real objects_grid_xmin(const struct sph_run *run, sph_real xmin);
 /* Moves every object after a step, in list order (the order of the
  * legacy's calls: the case's files in the order it reads them). */
 void objects_move(struct sph_run *run);

@@ -47,8 +47,7 @@ static void FORCE_FN(views)(struct sph_run *run)
 #if FORCE_GATHERING_SEARCH
     const struct sph_particles *p = &run->p;
     const struct sph_cells *c = &run->cells;
-    const int tensile = run->par.tensile;
-    (void)tensile;
+    PAIR_WHEN_DECLARE(run);
     for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
         const int *list = c->list[kind];
         sph_real *const *v = c->view[kind];
@@ -71,9 +70,8 @@ static void FORCE_FN(views)(struct sph_run *run)
 /* how many VIEW fields (the first n) the cell lists must keep */
 static int FORCE_FN(nviews)(const struct sph_run *run)
 {
-    const int tensile = run->par.tensile;
+    PAIR_WHEN_DECLARE(run);
     int n = 0;
-    (void)tensile;
 #define FORCE_VIEW_COUNT(a, name, view, how, when)                                                \
     if (FORCE_NEEDS_VIEW_##how && (when) && n < VIEW_##view + 1)                                  \
         n = VIEW_##view + 1;
@@ -91,7 +89,7 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
  * kind-k2 lists to b (room for j1 - j0 + SPH_SEARCH_SLACK entries);
  * returns their number. */
 static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int i,
-                                   sph_pos xi, sph_pos zi, int tensile, struct pair_batch *b)
+                                   sph_pos xi, sph_pos zi, struct pair_batch *b)
 {
     const struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -101,7 +99,7 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
     const __m512d vxi = _mm512_set1_pd(xi), vzi = _mm512_set1_pd(zi);
     const __m512d vlim = _mm512_set1_pd(run->par.fourh2), vmin = _mm512_set1_pd(1.e-18);
     const __m256i vi = _mm256_set1_epi32(i);
-    (void)tensile;
+    PAIR_WHEN_DECLARE(run);
     (void)v;
     /* per input: i's value, broadcast, and (in locals: the vector stores
      * may alias anything, so pointers read through memory would be
@@ -224,26 +222,42 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
 }
 
 /* the accumulation (pass 2): pair after pair; particle i's sums stay in
- * registers while its consecutive pairs run */
+ * registers while its consecutive pairs run. One copy per set of term
+ * groups (pair_terms.h), so a run adds only the terms it has. */
+#define FORCE_DEFINE_APPLY(name, GROUPS)                                                          \
+    static void FORCE_FN(apply_##name)(struct sph_run * run, const struct pair_batch *b)          \
+    {                                                                                             \
+        struct sph_particles *p = &run->p;                                                        \
+        int cur = b->i[0];                                                                        \
+        struct pair_acc acc, aj;                                                                  \
+        pair_acc_load(p, cur, &acc, GROUPS);                                                      \
+        for (int q = 0; q < b->n; q++) {                                                          \
+            const int i = b->i[q], j = b->j[q];                                                   \
+            if (i != cur) {                                                                       \
+                pair_acc_store(p, cur, &acc, GROUPS);                                             \
+                cur = i;                                                                          \
+                pair_acc_load(p, cur, &acc, GROUPS);                                              \
+            }                                                                                     \
+            pair_acc_add_i(&acc, &b->ti[0][q], SPH_BATCH_LD, GROUPS);                             \
+            pair_acc_load(p, j, &aj, GROUPS);                                                     \
+            pair_acc_add_j(&aj, &b->tj[0][q], SPH_BATCH_LD, GROUPS);                              \
+            pair_acc_store(p, j, &aj, GROUPS);                                                    \
+        }                                                                                         \
+        pair_acc_store(p, cur, &acc, GROUPS);                                                     \
+    }
+PAIR_GROUP_SETS(FORCE_DEFINE_APPLY)
+#undef FORCE_DEFINE_APPLY
+
 static void FORCE_FN(apply)(struct sph_run *run, const struct pair_batch *b)
 {
-    struct sph_particles *p = &run->p;
-    int cur = b->i[0];
-    struct pair_acc acc, aj;
-    pair_acc_load(p, cur, &acc);
-    for (int q = 0; q < b->n; q++) {
-        const int i = b->i[q], j = b->j[q];
-        if (i != cur) {
-            pair_acc_store(p, cur, &acc);
-            cur = i;
-            pair_acc_load(p, cur, &acc);
-        }
-        pair_acc_add_i(&acc, &b->ti[0][q], SPH_BATCH_LD);
-        pair_acc_load(p, j, &aj);
-        pair_acc_add_j(&aj, &b->tj[0][q], SPH_BATCH_LD);
-        pair_acc_store(p, j, &aj);
+    const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
+#define FORCE_APPLY_CALL(name, GROUPS)                                                            \
+    if (groups == (GROUPS)) {                                                                     \
+        FORCE_FN(apply_##name)(run, b);                                                           \
+        return;                                                                                   \
     }
-    pair_acc_store(p, cur, &acc);
+    PAIR_GROUP_SETS(FORCE_APPLY_CALL)
+#undef FORCE_APPLY_CALL
 }
 
 /* runs and empties a batch */
@@ -251,8 +265,7 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 {
     if (!FORCE_GATHERING_SEARCH) {
         const sph_pos *x = run->p.x, *z = run->p.z;
-        const int tensile = run->par.tensile;
-        (void)tensile;
+        PAIR_WHEN_DECLARE(run);
         for (int q = 0; q < b->n; q++) {
             const int i = b->i[q], j = b->j[q];
             b->drx[q] = x[i] - x[j];
@@ -276,7 +289,7 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
 #if FORCE_GATHERING_SEARCH
 #define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
-    FORCE_FN(search)(run, k2, j0, j1, i, xi, zi, (run)->par.tensile, b)
+    FORCE_FN(search)(run, k2, j0, j1, i, xi, zi, b)
 #endif
 #include "../sweep.h"
 #undef SWEEP_NAME

@@ -38,6 +38,41 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_VALUE_PR(p, i) ((p)->pr[i])
 #define VIEW_VALUE_M(p, i) ((p)->m[i])
 #define VIEW_VALUE_TR(p, i) tensile_r(p, i)
+#define VIEW_VALUE_TXX(p, i) ((p)->txx[i])
+#define VIEW_VALUE_TXZ(p, i) ((p)->txz[i])
+#define VIEW_VALUE_TZZ(p, i) ((p)->tzz[i])
+#define VIEW_VALUE_PVOL(p, i) ((p)->pvol[i])
+
+/* Groups of terms: the basic scheme's, and those only some options add.
+ * A pair body's accumulation is compiled per set of groups (force_sweep.h),
+ * so a run without them neither adds nor stores them. */
+enum {
+    PAIR_GROUP_BASE = 1,
+    PAIR_GROUP_SPS = 2,  /* the sub-particle-scale stress force */
+    PAIR_GROUP_GRAD = 4, /* the CSPH velocity gradients */
+};
+/* the sets compiled: X(name, groups) */
+#define PAIR_GROUP_SETS(X)                                                                        \
+    X(base, PAIR_GROUP_BASE)                                                                      \
+    X(sps, PAIR_GROUP_BASE | PAIR_GROUP_SPS | PAIR_GROUP_GRAD)
+
+static inline unsigned pair_term_groups(int viscosity)
+{
+    return viscosity == VISCOSITY_LAMINAR_SPS
+               ? PAIR_GROUP_BASE | PAIR_GROUP_SPS | PAIR_GROUP_GRAD
+               : PAIR_GROUP_BASE;
+}
+
+/* The run constants the `when` column of an input list may name: tensile
+ * (the kernel's correction), sps and grad (the groups above). */
+#define PAIR_WHEN_DECLARE(run)                                                                    \
+    const int tensile = (run)->par.tensile;                                                       \
+    const unsigned pair_groups_ = pair_term_groups(SPH_OPT(run, viscosity));                      \
+    const int sps = (pair_groups_ & PAIR_GROUP_SPS) != 0;                                         \
+    const int grad = (pair_groups_ & PAIR_GROUP_GRAD) != 0;                                       \
+    (void)tensile;                                                                                \
+    (void)sps;                                                                                    \
+    (void)grad
 
 /* The inputs a pair's terms may read, gathered once per pair into the
  * batch. Which of them a body reads, and how each is formed from the two
@@ -53,7 +88,12 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
     X(PR_SUM)  /* P_i/rho_i^2 + P_j/rho_j^2 */                                                    \
     X(TENSILE) /* R_i + R_j of the tensile correction */                                          \
     X(MI)                                                                                         \
-    X(MJ)
+    X(MJ)                                                                                         \
+    X(TXX_SUM) /* tau_xx/rho of i plus j (sub-particle-scale stresses) */                        \
+    X(TXZ_SUM)                                                                                    \
+    X(TZZ_SUM)                                                                                    \
+    X(VI) /* V_i = m_i/rho_i */                                                                   \
+    X(VJ)
 enum {
 #define PAIR_INPUT_ENUM(name) IN_##name,
     PAIR_INPUT_LIST(PAIR_INPUT_ENUM)
@@ -85,18 +125,24 @@ enum {
 /* The terms a pair adds to each particle's sums, in the order they are
  * added (the legacy's statement order: SOLVER_SPEC.md §4.4; each is its
  * own rounded addition):
- *   X(TERM, accumulator, sign for i, sign for j) */
+ *   X(TERM, accumulator, sign for i, sign for j, group) */
 #define PAIR_TERM_LIST(X)                                                                         \
-    X(AX_P, ax, -, +) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */                \
-    X(AZ_P, az, -, +)                                                                             \
-    X(AX_V, ax, -, +) /* the viscous acceleration */                                              \
-    X(AZ_V, az, -, +)                                                                             \
-    X(TE, ate, +, +)  /* m_other (pressure + viscous work) */                                     \
-    X(RHO, ar, +, +)  /* m_other v_ij . grad W */                                                 \
-    X(UX, ux, -, +)   /* XSPH: (u_i - u_j) m_other W / rhobar */                                  \
-    X(WX, wx, -, +)
+    X(AX_P, ax, -, +, BASE) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */          \
+    X(AZ_P, az, -, +, BASE)                                                                       \
+    X(AX_S, ax, -, +, SPS) /* the sub-particle-scale stress force */                              \
+    X(AZ_S, az, -, +, SPS)                                                                        \
+    X(AX_V, ax, -, +, BASE) /* the viscous acceleration */                                        \
+    X(AZ_V, az, -, +, BASE)                                                                       \
+    X(TE, ate, +, +, BASE)  /* m_other (pressure + viscous work) */                               \
+    X(RHO, ar, +, +, BASE)  /* m_other v_ij . grad W */                                           \
+    X(UX, ux, -, +, BASE)   /* XSPH: (u_i - u_j) m_other W / rhobar */                            \
+    X(WX, wx, -, +, BASE)                                                                         \
+    X(DUDX, dudx, -, -, GRAD) /* (u_i - u_j) V_other dW/dx */                                     \
+    X(DUDZ, dudz, -, -, GRAD)                                                                     \
+    X(DWDX, dwdx, -, -, GRAD)                                                                     \
+    X(DWDZ, dwdz, -, -, GRAD)
 enum {
-#define PAIR_TERM_ENUM(name, acc, si, sj) TERM_##name,
+#define PAIR_TERM_ENUM(name, acc, si, sj, group) TERM_##name,
     PAIR_TERM_LIST(PAIR_TERM_ENUM)
 #undef PAIR_TERM_ENUM
     PAIR_TERMS
@@ -105,39 +151,55 @@ enum {
 _Static_assert(PAIR_INPUTS <= SPH_BATCH_INPUTS && PAIR_TERMS <= SPH_BATCH_TERMS,
                "pair_batch.h holds every pair input and term");
 
-/* a particle's sums, kept in registers over a run of its pairs */
-#define PAIR_ACC_LIST(X) X(ax) X(az) X(ar) X(ate) X(ux) X(wx)
+/* a particle's sums, kept in registers over a run of its pairs:
+ * X(field, group) */
+#define PAIR_ACC_LIST(X)                                                                          \
+    X(ax, BASE) X(az, BASE) X(ar, BASE) X(ate, BASE) X(ux, BASE) X(wx, BASE) X(dudx, GRAD)        \
+    X(dudz, GRAD) X(dwdx, GRAD) X(dwdz, GRAD)
 struct pair_acc {
-#define PAIR_ACC_FIELD(f) sph_real f;
+#define PAIR_ACC_FIELD(f, group) sph_real f;
     PAIR_ACC_LIST(PAIR_ACC_FIELD)
 #undef PAIR_ACC_FIELD
 };
 
-static inline void pair_acc_load(const struct sph_particles *p, int i, struct pair_acc *a)
+/* groups: a constant of the caller's instantiation, so the tests fold */
+static inline void pair_acc_load(const struct sph_particles *p, int i, struct pair_acc *a,
+                                 unsigned groups)
 {
-#define PAIR_ACC_LOAD(f) a->f = p->f[i];
+#define PAIR_ACC_LOAD(f, group)                                                                   \
+    if (groups & PAIR_GROUP_##group)                                                              \
+        a->f = p->f[i];
     PAIR_ACC_LIST(PAIR_ACC_LOAD)
 #undef PAIR_ACC_LOAD
 }
 
-static inline void pair_acc_store(struct sph_particles *p, int i, const struct pair_acc *a)
+static inline void pair_acc_store(struct sph_particles *p, int i, const struct pair_acc *a,
+                                  unsigned groups)
 {
-#define PAIR_ACC_STORE(f) p->f[i] = a->f;
+#define PAIR_ACC_STORE(f, group)                                                                  \
+    if (groups & PAIR_GROUP_##group)                                                              \
+        p->f[i] = a->f;
     PAIR_ACC_LIST(PAIR_ACC_STORE)
 #undef PAIR_ACC_STORE
 }
 
 /* the terms of one pair added to i's sums (ti) or j's (tj) */
-SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride)
+SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride,
+                                unsigned groups)
 {
-#define PAIR_ADD_I(name, acc, si, sj) a->acc = a->acc si ti[TERM_##name * stride];
+#define PAIR_ADD_I(name, acc, si, sj, group)                                                      \
+    if (groups & PAIR_GROUP_##group)                                                              \
+        a->acc = a->acc si ti[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_I)
 #undef PAIR_ADD_I
 }
 
-SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stride)
+SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stride,
+                                unsigned groups)
 {
-#define PAIR_ADD_J(name, acc, si, sj) a->acc = a->acc sj tj[TERM_##name * stride];
+#define PAIR_ADD_J(name, acc, si, sj, group)                                                      \
+    if (groups & PAIR_GROUP_##group)                                                              \
+        a->acc = a->acc sj tj[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_J)
 #undef PAIR_ADD_J
 }

@@ -7,6 +7,13 @@
 
 #include "viscosity_artificial.h"
 #include "viscosity_laminar.h"
+#include "viscosity_laminar_sps.h"
+
+/* whether the member reads the CSPH velocity gradients of the sweep */
+static inline int viscosity_needs_gradients(int viscosity)
+{
+    return viscosity == VISCOSITY_LAMINAR_SPS;
+}
 
 SPH_PAIR_FN struct pair_work viscosity_term(const struct sph_params *k, int viscosity,
                                             const struct pair_geom *g, struct pair_io *c)

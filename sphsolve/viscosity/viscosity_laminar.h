@@ -15,9 +15,12 @@ SPH_PAIR_FN struct pair_work viscosity_laminar_term(const struct sph_params *k,
     const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
     const sph_real one_over_rhobar = R(2.0) / PAIR_IN(c, RHO_SUM);
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
-    /* ((2 nu)(1/rhobar)) ((r . grad W)/(r^2 + eta^2)), in the legacy's order */
-    const sph_real rgrad = (sph_real)(g->drx * g->frx + g->drz * g->frz);
-    const sph_real temp = R(2.0) * k->viscos_val * one_over_rhobar * (rgrad / (g->rr2 + k->eta2));
+    /* ((2 nu)(1/rhobar)) ((r . grad W)/(r^2 + eta^2)), in the legacy's
+     * order; r . grad W and its quotient in position precision, as the
+     * legacy's mixed expression */
+    const sph_pos rgrad = g->drx * g->frx + g->drz * g->frz;
+    const sph_real temp =
+        (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgrad / (g->rr2 + k->eta2)));
     PAIR_TI(c, AX_V) = -(mj * temp * dux);
     PAIR_TI(c, AZ_V) = -(mj * temp * duz);
     PAIR_TJ(c, AX_V) = -(mi * temp * dux);

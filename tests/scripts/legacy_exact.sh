@@ -4,8 +4,9 @@
 #   window T     run to t = T; the PART files, DT rows and ENERGY rows that
 #                REF_DIR has up to t = T must be in the run, identical (the
 #                counts come from the reference)
-#   whole        the whole run (INDAT as generated): every output file REF_DIR
-#                has (PART_nnnn, DT, ENERGY, EPART, RESTART) identical
+#   whole [T]    the whole run (INDAT as generated, or to t = T when the
+#                reference ran a Case file with that tmax): every output file
+#                REF_DIR has (PART_nnnn, DT, ENERGY, EPART, RESTART) identical
 #   trace        the per-step trace (INDAT tmax 0.0204, out 1e-5, trec_ini -1e-5):
 #                every PART file REF_DIR keeps, and the whole DT and ENERGY
 #   traceopt     the same states through --trace, with the INDAT unchanged
@@ -51,6 +52,7 @@ window)
     same_file ENERGY "$nen"
     ;;
 whole)
+    [ -n "${1:-}" ] && set_line 31 "$1"
     "$solve" -q "$work" || { echo "FAIL: sphsolve exited with $?"; exit 1; }
     n=0
     for f in "$ref"/PART_* "$ref"/DETPART_* "$ref"/DT "$ref"/ENERGY "$ref"/EPART "$ref"/RESTART; do

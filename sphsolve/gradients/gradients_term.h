@@ -1,0 +1,26 @@
+/* The CSPH velocity gradients (SOLVER_SPEC.md §4.10), a side product of
+ * the pair sweep that the sub-particle-scale model reads:
+ *   du/dx|_i ~ sum_j V_j (u_j - u_i) dW_ij/dx_i
+ * The terms are the pair's v_ij V_other grad W; both particles subtract
+ * theirs (grad W is not negated for j, as the legacy keeps it). */
+#ifndef SPH_GRADIENTS_TERM_H
+#define SPH_GRADIENTS_TERM_H
+
+#include "../pair/pair_terms.h"
+
+SPH_PAIR_FN void gradients_term(const struct pair_geom *g, struct pair_io *c)
+{
+    const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
+    const sph_real xj = PAIR_IN(c, VJ) * g->frx, zj = PAIR_IN(c, VJ) * g->frz;
+    PAIR_TI(c, DUDX) = dux * xj;
+    PAIR_TI(c, DUDZ) = dux * zj;
+    PAIR_TI(c, DWDX) = duz * xj;
+    PAIR_TI(c, DWDZ) = duz * zj;
+    const sph_real xi = PAIR_IN(c, VI) * g->frx, zi = PAIR_IN(c, VI) * g->frz;
+    PAIR_TJ(c, DUDX) = dux * xi;
+    PAIR_TJ(c, DUDZ) = dux * zi;
+    PAIR_TJ(c, DWDX) = duz * xi;
+    PAIR_TJ(c, DWDZ) = duz * zi;
+}
+
+#endif
