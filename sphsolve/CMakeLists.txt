@@ -88,11 +88,11 @@ add_dependencies(sphsolve-legacy sphsolve-legacy-xz1 sphsolve-legacy-xz2)
 install(TARGETS sphsolve sphsolve-legacy)
 install(TARGETS sphsolve-legacy-xz1 sphsolve-legacy-xz2 DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/sphysics-c)
 
-# For the tests: solvers specialised to our Case1 and Case2 (their headers
+# For the tests: solvers specialised to our Case1, Case2 and Case3 (their headers
 # written by sphgen at build time), and the default mode in single
 # precision, whichever of the two the main build is not.
 if(BUILD_TESTING)
-  foreach(c 1 2)
+  foreach(c 1 2 3)
     set(dir ${CMAKE_CURRENT_BINARY_DIR}/case${c}_options)
     add_custom_command(OUTPUT ${dir}/sph_options.h
                        COMMAND sphgen -q -o ${dir} ${PROJECT_SOURCE_DIR}/cases/Case${c}/Case${c}.txt

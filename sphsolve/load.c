@@ -263,8 +263,8 @@ static enum sph_status add_paddle(struct sph_run *run, const struct sph_wavemake
         d->period[m - 1] = d->period[m - 2];
     }
     d->t_start[m - 1] = R(100.0) * k->tmax;
-    d->ind = 0;
-    d->ind1 = 1;
+    d->ind[0] = 0;
+    d->ind[1] = 1;
     for (size_t i = 0; i < np; i++)
         d->x0[i] = run->p.x[run->p.slot[(size_t)w->first - 1 + i]];
     if (w->type == 3) {
@@ -631,6 +631,7 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         if (found) {
             run->resumed = 1;
             SPH_TRY(load_objects(run, err));
+            SPH_TRY(resume_read_objects(run, err));
             SPH_TRY(load_walls(run, err));
             SPH_TRY(capacity_check_disk(run, err));
             return cells_setup(run, err);

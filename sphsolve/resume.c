@@ -11,6 +11,7 @@
 
 #include "fileio.h"
 #include "io_resume.h"
+#include "objects/objects.h"
 #include "particles.h"
 
 /* The state, as lists: the scalars of struct sph_run by type, and the
@@ -126,6 +127,17 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err)
     RESUME_INT_FIELDS(PUT_INT)
     if (p->txx) {
         RESUME_SPS_FIELDS(PUT_REAL)
+    }
+    /* the moving objects' own state, object by object */
+    for (size_t k = 0; k < run->objects.n; k++) {
+        const struct sph_object_state o = objects_state(&run->objects.v[k]);
+        char name[64];
+        snprintf(name, sizeof name, "object%zu.ints", k);
+        if (o.nints)
+            PUT(name, IO_RESUME_I32, o.nints, o.ints)
+        snprintf(name, sizeof name, "object%zu.pos", k);
+        if (o.npos)
+            PUT(name, POS_TYPE, o.npos, o.pos)
     }
 #undef PUT_POS
 #undef PUT_REAL
@@ -323,6 +335,35 @@ enum sph_status resume_discard(struct sph_run *run, struct sph_err *err)
     if (access(path, F_OK) == 0 && unlink(path) != 0 && errno != ENOENT)
         st = sph_fail(err, SPH_EFAIL, "%s: cannot remove the snapshot of an earlier run: %s", path,
                       strerror(errno));
+    free(path);
+    return st;
+}
+
+enum sph_status resume_read_objects(struct sph_run *run, struct sph_err *err)
+{
+    char *path = resume_path(run), *text = NULL;
+    size_t len = 0;
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    struct io_resume r = {0};
+    enum sph_status st = sph_read_file(path, &text, &len, err);
+    if (!st)
+        st = io_resume_parse(text, len, path, &r, err);
+    for (size_t k = 0; !st && k < run->objects.n; k++) {
+        const struct sph_object_state o = objects_state(&run->objects.v[k]);
+        char name[64];
+        snprintf(name, sizeof name, "object%zu.ints", k);
+        if (o.nints)
+            st = io_resume_get(&r, name, IO_RESUME_I32, o.nints, o.ints, err);
+        snprintf(name, sizeof name, "object%zu.pos", k);
+        if (!st && o.npos)
+            st = io_resume_get(&r, name, POS_TYPE, o.npos, o.pos, err);
+        if (st)
+            sph_err_prefix(err, "%s: the state of object %zu (%s)", path, k + 1,
+                           objects_kind_words((enum sph_object_kind)run->objects.v[k].kind));
+    }
+    io_resume_free(&r);
+    free(text);
     free(path);
     return st;
 }

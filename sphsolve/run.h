@@ -117,7 +117,7 @@ struct sph_paddle {
     sph_real x_centre, swl, flap_length, stroke;
     int nfreq;
     sph_real *amp, *period, *t_start; /* [0 .. nfreq + 1], one allocation */
-    int ind, ind1;                    /* the piston's current components */
+    int ind[2];                       /* the piston's current components */
     sph_pos *x0;                      /* the particles' x at start-up (piston) */
     size_t motion_n;                  /* type 3: the table (one allocation) */
     sph_real *motion_t, *motion_x, *motion_u;
@@ -130,6 +130,15 @@ struct sph_object {
         struct sph_gate gate;
         struct sph_paddle paddle;
     } u;
+};
+
+/* The state an object carries from step to step, for the resume
+ * snapshot (objects_state): counters and position arrays it owns. */
+struct sph_object_state {
+    int *ints;
+    size_t nints;
+    sph_pos *pos;
+    size_t npos;
 };
 
 struct sph_objects {

@@ -15,9 +15,14 @@
 #include "io_part.h"
 #include "sph_version.h"
 
+/* a metric's thresholds: each applies to outputs with t <= its until, so
+ * a metric may be held tight early and looser later */
+#define LIMIT_WINDOWS 8
 struct limit {
-    int on;
-    double value, until; /* threshold, applied to outputs with t <= until */
+    int n;
+    struct {
+        double value, until;
+    } w[LIMIT_WINDOWS];
 };
 
 struct opts {
@@ -43,7 +48,8 @@ static void usage(FILE *fp)
           "reference within it, must be in the run; a missing file or row, or a time that\n"
           "is not a finite number, fails it.\n"
           "\n"
-          "thresholds (each VALUE[:T] applies to outputs with t <= T; default: all):\n"
+          "thresholds (each VALUE[:T] applies to outputs with t <= T; default: all; a\n"
+          "metric may be given several times, for several windows):\n"
           "  --max-dev D[:T]    max deviation <= D dx\n"
           "  --p99 D[:T]        99th percentile of the deviation <= D dx\n"
           "  --rms D[:T]        rms deviation <= D dx\n"
@@ -70,22 +76,26 @@ static void usage(FILE *fp)
           fp);
 }
 
+/* adds the window VALUE[:T] to l */
 static int parse_limit(const char *arg, struct limit *l)
 {
     char *end;
-    l->value = strtod(arg, &end);
-    l->until = INFINITY;
-    if (end == arg || !(l->value >= 0))
+    if (l->n == LIMIT_WINDOWS)
+        return -1;
+    double value = strtod(arg, &end), until = INFINITY;
+    if (end == arg || !(value >= 0))
         return -1;
     if (*end == ':') {
         const char *u = end + 1;
-        l->until = strtod(u, &end);
+        until = strtod(u, &end);
         if (end == u)
             return -1;
     }
     if (*end)
         return -1;
-    l->on = 1;
+    l->w[l->n].value = value;
+    l->w[l->n].until = until;
+    l->n++;
     return 0;
 }
 
@@ -222,16 +232,24 @@ static void fluid_features(const struct io_part *p, int nb, double height_x, dou
     }
 }
 
+/* the first window that applies at t and that v exceeds, or -1 */
 static int violates(const struct limit *l, double t, double v)
 {
-    return l->on && t <= l->until && !(v <= l->value);
+    for (int k = 0; k < l->n; k++)
+        if (t <= l->w[k].until && !(v <= l->w[k].value))
+            return k;
+    return -1;
 }
 
 static int report(const char *what, const struct limit *l, double t, const char *where, double v)
 {
-    if (!violates(l, t, v))
+    const int k = violates(l, t, v);
+    if (k < 0)
         return 0;
-    printf("EXCEEDED: %s at %s (t = %.6g s): %.4g > %.4g\n", what, where, t, v, l->value);
+    printf("EXCEEDED: %s at %s (t = %.6g s): %.4g > %.4g", what, where, t, v, l->w[k].value);
+    if (isfinite(l->w[k].until))
+        printf(" (the limit to t = %g s)", l->w[k].until);
+    printf("\n");
     return 1;
 }
 

@@ -224,7 +224,17 @@ sph_test(agreement_Case2_2threads LABEL agreement
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case2/Case2.txt ${SPH_LEGACY_DIR}/runs/Case2 0.105
                  --max-dev 0.3:0.105 --height 0.01 --energy 0.02 --dt-time 0.001:0.105)
-foreach(t agreement_Case1_2threads agreement_Case2_2threads)
+# Case3 (paddle waves: repulsive walls, symplectic, SPS) against the floor
+# of CALIBRATION.md: the early window here, the whole second in long
+sph_test(agreement_Case3 LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case3/Case3.txt ${SPH_LEGACY_DIR}/runs/Case3-t1 0.201
+                 --max-dev 0.02 --energy 4e-4)
+sph_test(agreement_Case3_whole LABEL long
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case3/Case3.txt ${SPH_LEGACY_DIR}/runs/Case3-t1 1.0
+                 --max-dev 0.02:0.4 --p99 1.5:0.8 --energy 4e-4)
+foreach(t agreement_Case1_2threads agreement_Case2_2threads agreement_Case3_whole)
   set(env "OMP_NUM_THREADS=2")
   if(SPH_HAVE_LEGACY)
     list(APPEND env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
@@ -233,10 +243,12 @@ foreach(t agreement_Case1_2threads agreement_Case2_2threads)
 endforeach()
 
 # results do not depend on the number of threads
-foreach(c 1 2)
+foreach(r "1;0.1" "2;0.1" "3;0.16")
+  list(GET r 0 c)
+  list(GET r 1 tmax)
   sph_test(threads_identical_Case${c} LABEL agreement
            COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                   ${SPH_CASES}/Case${c}/Case${c}.txt 0.1 1 2)
+                   ${SPH_CASES}/Case${c}/Case${c}.txt ${tmax} 1 2)
   set_tests_properties(threads_identical_Case${c} PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 endforeach()
 # ten 2-thread runs of Case1 to 0.3 s: the same files every time
@@ -249,6 +261,9 @@ set_tests_properties(threads_repeat_Case1 PROPERTIES ENVIRONMENT "" PROCESSORS 2
 sph_test(specialised_Case1 LABEL agreement
          COMMAND bash ${SCRIPTS}/specialised.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphsolve-case1> ${SPH_CASES}/Case1/Case1.txt ${SPH_CASES}/Case2/Case2.txt 0.1)
+sph_test(specialised_Case3 LABEL agreement
+         COMMAND bash ${SCRIPTS}/specialised.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphsolve-case3> ${SPH_CASES}/Case3/Case3.txt ${SPH_CASES}/Case1/Case1.txt 0.11)
 sph_test(agreement_Case1_specialised LABEL agreement
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-case1>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt ${SPH_LEGACY_DIR}/runs/Case1 0.305
@@ -296,7 +311,8 @@ foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0")
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
-foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15")
+foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
+          "Case3;sphsolve;0.5")
   list(GET r 0 name)
   list(GET r 1 solver)
   list(GET r 2 tmax)
@@ -306,7 +322,8 @@ foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolv
                    $<TARGET_FILE:sphcompare> ${SPH_CASES}/${case}/${case}.txt ${tmax})
 endforeach()
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
-set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 PROPERTIES LABELS "reliability;long")
+set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 PROPERTIES LABELS
+                     "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)

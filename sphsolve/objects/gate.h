@@ -8,6 +8,11 @@
 
 void gate_move(struct sph_run *run, struct sph_object *o);
 static inline void gate_free(struct sph_object *o) { (void)o; }
+static inline struct sph_object_state gate_state(struct sph_object *o)
+{
+    (void)o;
+    return (struct sph_object_state){0};
+}
 static inline sph_real gate_grid_xmin(const struct sph_object *o, sph_real xmin)
 {
     (void)o;

@@ -69,6 +69,18 @@ sph_real objects_grid_xmin(const struct sph_run *run, sph_real xmin)
     return xmin;
 }
 
+struct sph_object_state objects_state(struct sph_object *o)
+{
+    switch (o->kind) {
+#define SPH_OBJECT_STATE(KIND, name, words)                                                       \
+    case OBJECT_##KIND:                                                                           \
+        return name##_state(o);
+        SPH_OBJECT_KINDS(SPH_OBJECT_STATE)
+#undef SPH_OBJECT_STATE
+    }
+    return (struct sph_object_state){0};
+}
+
 const char *objects_kind_words(enum sph_object_kind kind)
 {
     switch (kind) {

@@ -6,7 +6,8 @@
  * kind adds a row and a file, touching no integrator. Each kind has
  *   <name>_move(run, o)            its motion, after a step
  *   <name>_free(o)                 frees what the object owns
- *   <name>_grid_xmin(o, xmin)      the left edge of the cell grid it needs */
+ *   <name>_grid_xmin(o, xmin)      the left edge of the cell grid it needs
+ *   <name>_state(o)                the state it carries between steps */
 #ifndef SPH_OBJECTS_H
 #define SPH_OBJECTS_H
 
@@ -31,6 +32,8 @@ sph_real objects_grid_xmin(const struct sph_run *run, sph_real xmin);
 /* Moves every object after a step, in list order (the order of the
  * legacy's calls: the case's files in the order it reads them). */
 void objects_move(struct sph_run *run);
+/* what object o carries between steps (for the resume snapshot) */
+struct sph_object_state objects_state(struct sph_object *o);
 /* "moving gate" */
 const char *objects_kind_words(enum sph_object_kind kind);
 

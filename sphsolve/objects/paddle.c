@@ -10,21 +10,28 @@ static void piston(struct sph_run *run, struct sph_paddle *d, int first, int las
     struct sph_particles *p = &run->p;
     const sph_real t = run->time, pi = run->par.pi;
     /* the component index advances when t passes the mid-point between
-     * the starts of the current component and the next (one per call) */
-    if (t > (d->t_start[d->ind] + d->t_start[d->ind + 1]) * R(0.5)) {
-        d->ind = d->ind + 1;
-        d->ind1 = d->ind + 1;
+     * the starts of the current component and the next (one per call; it
+     * stops at the last, whose successor is the copy at nfreq + 1) */
+    if (d->ind[0] < d->nfreq && t > (d->t_start[d->ind[0]] + d->t_start[d->ind[0] + 1]) * R(0.5)) {
+        d->ind[0] = d->ind[0] + 1;
+        d->ind[1] = d->ind[0] + 1;
     }
     if (d->nfreq > 1) {
-        const int a = d->ind, b = d->ind1;
+        const int a = d->ind[0], b = d->ind[1];
         const sph_real ta = t - d->t_start[a], tb = t - d->t_start[b];
         const sph_real down = R(1.0) - r_tanh(ta), up = R(1.0) + r_tanh(ta);
-        const sph_real arg_a = R(2.0) * pi * ta / d->period[a];
+        /* component 0 (before the first has begun) is still water: the
+         * legacy divides 0 by its zero period there and moves the paddle
+         * to NaN */
+        sph_real xa = R(0.0), ua = R(0.0);
+        if (a > 0) {
+            const sph_real arg_a = R(2.0) * pi * ta / d->period[a];
+            xa = d->amp[a] * down * r_sin(arg_a);
+            ua = (d->amp[a] / d->period[a]) * down * r_cos(arg_a);
+        }
         const sph_real arg_b = R(2.0) * pi * tb / d->period[b];
-        const sph_real dx = R(0.5) * (d->amp[a] * down * r_sin(arg_a) + d->amp[b] * up * r_sin(arg_b));
-        const sph_real u = R(0.5) * R(2.0) * pi *
-                           ((d->amp[a] / d->period[a]) * down * r_cos(arg_a) +
-                            (d->amp[b] / d->period[b]) * up * r_cos(arg_b));
+        const sph_real dx = R(0.5) * (xa + d->amp[b] * up * r_sin(arg_b));
+        const sph_real u = R(0.5) * R(2.0) * pi * (ua + (d->amp[b] / d->period[b]) * up * r_cos(arg_b));
         for (int k = first; k <= last; k++) {
             const size_t i = (size_t)p->slot[k - 1];
             p->x[i] = d->x0[k - first] + dx;
@@ -112,4 +119,10 @@ sph_real paddle_grid_xmin(const struct sph_object *o, sph_real xmin)
         return xmin;
     const sph_real left = d->x_centre - R(1.5) * d->stroke;
     return left < xmin ? left : xmin;
+}
+
+struct sph_object_state paddle_state(struct sph_object *o)
+{
+    struct sph_paddle *d = &o->u.paddle;
+    return (struct sph_object_state){d->ind, 2, d->x0, (size_t)(o->last - o->first + 1)};
 }

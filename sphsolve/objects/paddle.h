@@ -15,6 +15,8 @@
 
 void paddle_move(struct sph_run *run, struct sph_object *o);
 void paddle_free(struct sph_object *o);
+/* its components' index and its particles' start-up x */
+struct sph_object_state paddle_state(struct sph_object *o);
 /* the grid's left edge: a flap swings up to 1.5 strokes left of its centre */
 sph_real paddle_grid_xmin(const struct sph_object *o, sph_real xmin);
 

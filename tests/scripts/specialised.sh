@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # specialised.sh SPHGEN GENERIC SPECIALISED CASE1 CASE2 TMAX
-# A solver specialised to Case1's sph_options.h gives the same files as the
-# generic one, and refuses Case2 (other options), naming option and values.
+# A solver specialised to CASE1's sph_options.h gives the same files as the
+# generic one, and refuses CASE2 (other options), naming option and values.
 set -u
 sphgen=$1 generic=$2 special=$3 case1=$4 case2=$5 tmax=$6
 work=$(mktemp -d)
@@ -21,7 +21,7 @@ done
 rc=$?
 echo "specialised solver on Case2: $(cat "$work/err")"
 [ $rc -eq 2 ] || { echo "FAIL: exit status $rc on Case2, want 2"; fail=1; }
-grep -qE "INDAT:1: i_kernel: this solver was specialised for 5 \(SPH_KERNEL in its sph_options.h\), the case has '3'" "$work/err" || { echo "FAIL: message"; fail=1; }
+grep -qE "INDAT:[0-9]+: [A-Za-z_]+: this solver was specialised for [0-9]+ \(SPH_[A-Z_]+ in its sph_options.h\), the case has '[0-9]+'" "$work/err" || { echo "FAIL: message"; fail=1; }
 "$special" --version | grep -q "specialised at compile time" || { echo "FAIL: --version"; fail=1; }
 [ $fail -eq 0 ] && echo "ok: $n files identical between the generic and the specialised solver"
 exit $fail
