@@ -26,9 +26,9 @@
 
 #define SPH_INTEGRATOR_LIST(X, a)                                                                 \
     X(a, PREDICTOR_CORRECTOR, predictor_corrector, 1, "predictor-corrector", YES)                 \
-    X(a, VERLET, verlet, 2, "Verlet", NO)                                                         \
+    X(a, VERLET, verlet, 2, "Verlet", YES)                                                        \
     X(a, SYMPLECTIC, symplectic, 3, "symplectic", YES)                                             \
-    X(a, BEEMAN, beeman, 4, "Beeman", NO)
+    X(a, BEEMAN, beeman, 4, "Beeman", YES)
 
 #define SPH_DENSITY_FILTER_LIST(X, a)                                                             \
     X(a, NONE, none, 0, "none", YES)                                                              \
@@ -37,8 +37,8 @@
 
 #define SPH_KERNEL_CORRECTION_LIST(X, a)                                                          \
     X(a, NONE, none, 0, "none", YES)                                                              \
-    X(a, KC, kc, 1, "kernel correction", NO)                                                      \
-    X(a, KGC, kgc, 2, "kernel gradient correction", NO)
+    X(a, KC, kc, 1, "KC (corrected kernel)", NO)                                                  \
+    X(a, KGC, kgc, 2, "KGC (corrected kernel gradient)", NO)
 
 #define SPH_VISCOSITY_LIST(X, a)                                                                  \
     X(a, ARTIFICIAL, artificial, 1, "artificial (Monaghan)", YES)                                 \
@@ -47,8 +47,8 @@
 
 #define SPH_EOS_LIST(X, a)                                                                        \
     X(a, TAIT, tait, 1, "Tait", YES)                                                              \
-    X(a, IDEAL_GAS, ideal_gas, 2, "ideal gas", NO)                                                \
-    X(a, MORRIS, morris, 3, "Morris", NO)
+    X(a, IDEAL_GAS, ideal_gas, 2, "ideal gas", YES)                                               \
+    X(a, MORRIS, morris, 3, "Morris", YES)
 
 #define SPH_BOUNDARY_LIST(X, a)                                                                   \
     X(a, REPULSIVE, repulsive, 1, "repulsive force (Monaghan & Kos)", YES)                         \

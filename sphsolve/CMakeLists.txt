@@ -25,6 +25,8 @@ set(SPH_SOLVER_SOURCES
     integrator/stages.c
     integrator/predictor_corrector.c
     integrator/symplectic.c
+    integrator/verlet.c
+    integrator/beeman.c
     energy.c
     output.c
     resume.c

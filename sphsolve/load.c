@@ -76,6 +76,9 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
                        err);
     if (d->iBC == 2 && d->ndt_DBCPerform < 1)
         return bad_int(x, "ndt_DBCPerform", "a correction period >= 1 step", d->ndt_DBCPerform, err);
+    if (d->i_algorithm == INTEGRATOR_VERLET && d->ndt_VerletPerform < 1)
+        return bad_int(x, "ndt_VerletPerform", "a period >= 1 step between Verlet's Euler steps",
+                       d->ndt_VerletPerform, err);
     static const char *const per[3] = {"i_periodicOBs(1)", "i_periodicOBs(2)", "i_periodicOBs(3)"};
     for (int a = 0; a < 3; a++)
         if (d->i_periodicOBs[a] != 0)
@@ -143,6 +146,8 @@ static enum sph_status check_specialised(const struct indat_ctx *x, const struct
         {"ndt_FilterPerform", "SPH_FILTER_PERIOD", SPH_FILTER_PERIOD, d->ndt_FilterPerform,
          d->i_densityFilter > 0},
         {"ndt_DBCPerform", "SPH_DBC_PERIOD", SPH_DBC_PERIOD, d->ndt_DBCPerform, d->iBC == 2},
+        {"ndt_VerletPerform", "SPH_VERLET_PERIOD", SPH_VERLET_PERIOD, d->ndt_VerletPerform,
+         d->i_algorithm == INTEGRATOR_VERLET},
         {"i_periodicOBs(1)", "SPH_PERIODIC_X", SPH_PERIODIC_X, d->i_periodicOBs[0], 1},
     };
     for (size_t i = 0; i < sizeof o / sizeof o[0]; i++)
@@ -160,6 +165,7 @@ static void take_indat(struct sph_run *run, const struct sph_indat *d)
             *(const int *)((const char *)d + sph_option_axes[a].indat_offset);
     o->filter_period = d->ndt_FilterPerform;
     o->dbc_period = d->ndt_DBCPerform;
+    o->verlet_period = d->ndt_VerletPerform;
     o->periodic_x = d->i_periodicOBs[0] == 1;
     struct sph_params *k = &run->par;
     k->np = d->np;
@@ -531,8 +537,8 @@ static enum sph_status load_particles(struct sph_run *run, int number, struct sp
     free(h5);
     if (!st)
         st = particles_alloc(&run->p, in.n, err);
-    if (!st && SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
-        st = particles_alloc_sps(&run->p, err);
+    if (!st)
+        st = particles_alloc_options(run, err);
     struct sph_particles *p = &run->p;
     for (size_t i = 0; !st && i < in.n; i++) {
         p->x[i] = (sph_pos)in.col[PART_X][i];
@@ -664,7 +670,18 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
             run->ngrab = part = r.ngrab;
         }
     }
-    if ((st = load_particles(run, part, err)) || (st = load_objects(run, err)) ||
+    if ((st = load_particles(run, part, err)))
+        return st;
+    /* Verlet's step before the first is the loaded state (a leapfrog
+     * that starts with an Euler-like half) */
+    struct sph_particles *p = &run->p;
+    for (size_t i = 0; p->u_prev && i < p->n; i++) {
+        p->u_prev[i] = p->u[i];
+        p->w_prev[i] = p->w[i];
+        p->rho_prev[i] = p->rho[i];
+        p->te_prev[i] = p->te[i];
+    }
+    if ((st = load_objects(run, err)) ||
         (st = load_walls(run, err)) || (st = capacity_check_disk(run, err)))
         return st;
     return cells_init(run, err);

@@ -41,6 +41,7 @@ struct sph_options {
 #undef SPH_OPTION_FIELD
     int filter_period;
     int dbc_period;
+    int verlet_period;
     int periodic_x;
 };
 
@@ -67,6 +68,7 @@ static const struct sph_options sph_built_options = {
 #undef SPH_OPTION_BUILT
     .filter_period = SPH_FILTER_PERIOD,
     .dbc_period = SPH_DBC_PERIOD,
+    .verlet_period = SPH_VERLET_PERIOD,
     .periodic_x = SPH_PERIODIC_X,
 };
 #define SPH_OPT(run, name) ((void)(run), sph_built_options.name)

@@ -10,7 +10,9 @@ void params_derive(struct sph_run *run)
     k->grx = R(0.0);
     k->grz = -k->g;
     const sph_real pi = (sph_real)(4.0 * atan(1.0));
-    k->cs0 = SPH_OPT(run, eos) == EOS_TAIT ? r_sqrt(k->gamma * k->B / k->rho0) : R(0.0);
+    /* the legacy sets c0 for Tait only (Morris then has none: eos_morris.h) */
+    const int has_c0 = SPH_OPT(run, eos) == EOS_TAIT || (!SPH_LEGACY_EXACT && SPH_OPT(run, eos) == EOS_MORRIS);
+    k->cs0 = has_c0 ? r_sqrt(k->gamma * k->B / k->rho0) : R(0.0);
     k->i_gamma = (int)lround((double)k->gamma);
     k->vnorm_mass = k->lattice == 1 ? R(1.0) : k->lattice == 2 ? R(0.5) : R(0.0);
     k->nstart = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? k->nb + 1 : 1;

@@ -7,8 +7,11 @@
 #define REAL_FIELDS(X)                                                                            \
     X(u) X(w) X(uo) X(wo) X(rho) X(rhoo) X(p) X(cs) X(m) X(pvol) X(pr) X(te) X(teo) X(ax) X(az)   \
     X(ar) X(ate) X(ux) X(wx)
-/* allocated by particles_alloc_sps only */
+/* allocated only where the options need them (particles_alloc_options) */
 #define SPS_FIELDS(X) X(dudx) X(dudz) X(dwdx) X(dwdz) X(txx) X(txz) X(tzz)
+#define VERLET_FIELDS(X) X(u_prev) X(w_prev) X(rho_prev) X(te_prev)
+#define BEEMAN_FIELDS(X) X(du_o) X(dw_o) X(drho_o) X(du_m1) X(dw_m1) X(drho_m1)
+#define OPTIONAL_FIELDS(X) SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -36,18 +39,27 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
     return SPH_OK;
 }
 
-enum sph_status particles_alloc_sps(struct sph_particles *p, struct sph_err *err)
+enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err)
 {
+    struct sph_particles *p = &run->p;
     size_t k = p->n ? p->n : 1;
     int bad = 0;
 #define ALLOC(f)                                                                                  \
     if (!p->f)                                                                                    \
         p->f = calloc(k, sizeof *p->f);                                                           \
     bad |= p->f == NULL;
-    SPS_FIELDS(ALLOC)
+    if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS) {
+        SPS_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, integrator) == INTEGRATOR_VERLET) {
+        VERLET_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, integrator) == INTEGRATOR_BEEMAN) {
+        BEEMAN_FIELDS(ALLOC)
+    }
 #undef ALLOC
     if (bad)
-        return sph_fail(err, SPH_EFAIL, "out of memory for the turbulence stresses of %zu particles",
+        return sph_fail(err, SPH_EFAIL, "out of memory for the option fields of %zu particles",
                         p->n);
     return SPH_OK;
 }
@@ -57,7 +69,7 @@ void particles_free(struct sph_particles *p)
 #define FREE(f) free(p->f);
     POS_FIELDS(FREE)
     REAL_FIELDS(FREE)
-    SPS_FIELDS(FREE)
+    OPTIONAL_FIELDS(FREE)
 #undef FREE
     free(p->flag);
     free(p->id);
@@ -102,7 +114,7 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
 #define PERM_OPTIONAL(f)                                                                          \
     if (p->f)                                                                                     \
         permute_real(p->f, p->scratch, first, m, order);
-    SPS_FIELDS(PERM_OPTIONAL)
+    OPTIONAL_FIELDS(PERM_OPTIONAL)
 #undef PERM_OPTIONAL
 #undef PERM_POS
 #undef PERM_REAL

@@ -5,8 +5,9 @@
 
 /* Allocates every particle array for n particles, zeroed. */
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err);
-/* Adds the sub-particle-scale fields (dudx .. tzz), zeroed. */
-enum sph_status particles_alloc_sps(struct sph_particles *p, struct sph_err *err);
+/* Adds the fields the run's options need (the turbulence stresses, the
+ * integrators' histories), zeroed. */
+enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err);
 void particles_free(struct sph_particles *p);
 /* Moves the particles of slots [first, last) into the order given by
  * order[0 .. last-first) (old slots), keeping id/slot consistent. */

@@ -23,7 +23,7 @@
     X(dtinfo.dt_new) X(xmax_container) X(xmin_container) X(zmin_container) X(zmax_ini) X(xtrash)  \
     X(ztrash) X(cells.xmin) X(cells.zmin) X(cells.zcontrol)
 #define RESUME_INTS(X)                                                                            \
-    X(ngrab) X(ngrabdet) X(nstep_dbc) X(idbc) X(cells.ncx) X(cells.ncz) X(cells.nct)              \
+    X(ngrab) X(ngrabdet) X(nstep_dbc) X(idbc) X(nstep_verlet) X(cells.ncx) X(cells.ncz) X(cells.nct)              \
     X(cells.ncz_ini) X(cells.nct_ini) X(out_legacy) X(out_hdf5) X(trace)
 #define RESUME_LONGS(X) X(itime) X(removed)
 #define RESUME_POS_FIELDS(X) X(x) X(z)
@@ -31,7 +31,9 @@
 #define RESUME_INT_FIELDS(X) X(flag) X(id)
 /* fields that only some options allocate (NULL otherwise): in the snapshot
  * when allocated, and required in it when the case allocates them */
-#define RESUME_SPS_FIELDS(X) X(txx) X(txz) X(tzz)
+#define RESUME_OPTIONAL_FIELDS(X)                                                                 \
+    X(txx) X(txz) X(tzz) X(u_prev) X(w_prev) X(rho_prev) X(te_prev) X(du_o) X(dw_o) X(drho_o)    \
+    X(du_m1) X(dw_m1) X(drho_m1)
 
 #define OFFSET(f) offsetof(struct sph_run, f),
 static const size_t real_at[] = {RESUME_REALS(OFFSET)};
@@ -125,9 +127,11 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err)
     RESUME_POS_FIELDS(PUT_POS)
     RESUME_REAL_FIELDS(PUT_REAL)
     RESUME_INT_FIELDS(PUT_INT)
-    if (p->txx) {
-        RESUME_SPS_FIELDS(PUT_REAL)
-    }
+#define PUT_OPTIONAL(f)                                                                           \
+    if (p->f)                                                                                     \
+        PUT_REAL(f)
+    RESUME_OPTIONAL_FIELDS(PUT_OPTIONAL)
+#undef PUT_OPTIONAL
     /* the moving objects' own state, object by object */
     for (size_t k = 0; k < run->objects.n; k++) {
         const struct sph_object_state o = objects_state(&run->objects.v[k]);
@@ -291,10 +295,13 @@ enum sph_status resume_read(struct sph_run *run, int *found, struct sph_err *err
     RESUME_POS_FIELDS(GET_POS)
     RESUME_REAL_FIELDS(GET_REAL)
     RESUME_INT_FIELDS(GET_INT)
-    if (!st && SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS) {
-        st = particles_alloc_sps(p, err);
-        RESUME_SPS_FIELDS(GET_REAL)
-    }
+    if (!st)
+        st = particles_alloc_options(run, err);
+#define GET_OPTIONAL(f)                                                                           \
+    if (p->f)                                                                                     \
+        GET_REAL(f)
+    RESUME_OPTIONAL_FIELDS(GET_OPTIONAL)
+#undef GET_OPTIONAL
 #undef GET_POS
 #undef GET_REAL
 #undef GET_INT

@@ -58,6 +58,12 @@ struct sph_particles {
      * for the next one (viscosity/sps_stress.c) */
     sph_real *dudx, *dudz, *dwdx, *dwdz;
     sph_real *txx, *txz, *tzz;
+    /* only with the integrators that keep a history (NULL otherwise):
+     * Verlet, u, w, rho, e at the start of the previous step; Beeman, the
+     * rates of u, w and rho of this step's first stage and the previous
+     * step's */
+    sph_real *u_prev, *w_prev, *rho_prev, *te_prev;
+    sph_real *du_o, *dw_o, *drho_o, *du_m1, *dw_m1, *drho_m1;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is
@@ -191,6 +197,7 @@ struct sph_run {
     struct sph_dt_info dtinfo;
     sph_real ddt_p, ddt_c;
     int nstep_dbc, idbc;
+    int nstep_verlet; /* steps since Verlet's last Euler step */
     int moving_objects; /* any of gate / wavemaker / wedge / bodies */
     /* the rates of a stage in place of the SPH sweep (unit tests of the
      * integrators: an oscillator, a falling particle); NULL in runs */

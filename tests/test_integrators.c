@@ -8,7 +8,11 @@
  *    symplectic scheme keeps the energy bounded;
  *  - a density decaying as drho/dt = -k rho: the symplectic scheme's
  *    rho_0 (2 - e dt)/(2 + e dt) per step, the predictor-corrector's
- *    second-order estimate. */
+ *    second-order estimate.
+ * Verlet and Beeman carry a history (the state, or the rates, of the step
+ * before); the tests give them the exact one at t = -dt, as a started
+ * integration has it (the legacy starts them from the initial state, or
+ * zero rates, an error of order dt in the first step). */
 #include "check.h"
 #include "integrator/integrator.h"
 #include "particles.h"
@@ -34,6 +38,9 @@ static void setup(struct sph_run *run, int integrator, sph_real g, sph_real dt)
 {
     struct sph_err err;
     CHECK(particles_alloc(&run->p, 1, &err) == SPH_OK);
+    run->opt.integrator = integrator;
+    run->opt.verlet_period = 1000000; /* no Euler step: the plain leapfrog */
+    CHECK(particles_alloc_options(run, &err) == SPH_OK);
     struct sph_params *k = &run->par;
     k->np = 1;
     k->nb = k->nbf = 0;
@@ -45,7 +52,7 @@ static void setup(struct sph_run *run, int integrator, sph_real g, sph_real dt)
     run->opt.integrator = integrator;
     run->opt.boundary = BOUNDARY_DYNAMIC;
     run->opt.dbc_period = 1;
-    run->dt = dt;
+    run->dt = run->ddt_p = run->ddt_c = dt;
     run->rates_hook = oscillator_rates;
     struct sph_particles *p = &run->p;
     p->x[0] = 1;
@@ -56,6 +63,20 @@ static void setup(struct sph_run *run, int integrator, sph_real g, sph_real dt)
     p->m[0] = 1;
     p->flag[0] = 1;
     p->id[0] = p->slot[0] = 0;
+    /* the exact history at t = -dt: x = cos(w t), z = g t^2/2, rho = rho_0 e^(-k t) */
+    const double w = sqrt((double)omega2), h = (double)dt;
+    const double u1 = omega2 > 0 ? w * sin(w * h) : 0, w1 = -(double)g * h;
+    const double a1 = -(double)omega2 * cos(w * h), rho1 = 1000 * exp((double)decay * h);
+    if (p->u_prev) {
+        p->u_prev[0] = (sph_real)u1;
+        p->w_prev[0] = (sph_real)w1;
+        p->rho_prev[0] = (sph_real)rho1;
+    }
+    if (p->du_o) {
+        p->du_o[0] = (sph_real)a1;
+        p->dw_o[0] = g;
+        p->drho_o[0] = (sph_real)(-(double)decay * rho1);
+    }
 }
 
 /* runs steps of dt to time t; returns 0 on success */
@@ -73,12 +94,17 @@ static int run_to(struct sph_run *run, double t)
     return 0;
 }
 
+/* the order each must show on the oscillator (Beeman's velocity is the
+ * third-order Adams-Moulton corrector, given the exact history) */
 static const struct {
     int id;
     const char *name;
+    double order;
 } integrators[] = {
-    {INTEGRATOR_PREDICTOR_CORRECTOR, "predictor-corrector"},
-    {INTEGRATOR_SYMPLECTIC, "symplectic"},
+    {INTEGRATOR_PREDICTOR_CORRECTOR, "predictor-corrector", 2},
+    {INTEGRATOR_SYMPLECTIC, "symplectic", 2},
+    {INTEGRATOR_VERLET, "Verlet", 2},
+    {INTEGRATOR_BEEMAN, "Beeman", 3},
 };
 
 int main(void)
@@ -124,7 +150,7 @@ int main(void)
         }
         const double order = log2(errs[0] / errs[1]);
         printf("  observed order %.2f\n", order);
-        CHECK(order > 1.8 && order < 2.3);
+        CHECK(fabs(order - integrators[n].order) < 0.25);
 
         /* density decay drho/dt = -k rho over 0.1 s */
         static struct sph_run dec;

@@ -23,8 +23,8 @@ int main(void)
     static struct sph_run run;
     struct sph_err err;
     CHECK(particles_alloc(&run.p, 2, &err) == SPH_OK);
-    CHECK(particles_alloc_sps(&run.p, &err) == SPH_OK);
     run.opt.viscosity = VISCOSITY_LAMINAR_SPS;
+    CHECK(particles_alloc_options(&run, &err) == SPH_OK);
     struct sph_params *k = &run.par;
     k->nb = 0;
     k->h = 1;

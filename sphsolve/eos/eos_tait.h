@@ -19,8 +19,10 @@ static inline sph_real powi_legacy(sph_real x, int n)
     return n < 0 ? R(1.0) / y : y;
 }
 
-static inline void eos_tait(const struct sph_params *k, sph_real rho, sph_real *p, sph_real *cs)
+static inline void eos_tait(const struct sph_params *k, sph_real rho, sph_real te, sph_real *p,
+                            sph_real *cs)
 {
+    (void)te;
     sph_real r = rho / k->rho0;
     *p = k->B * (powi_legacy(r, k->i_gamma) - R(1.0));
     *cs = k->cs0 * (r * r * r);
