@@ -40,9 +40,11 @@ find_path(SPH_FUZZ_YAML_INCLUDE yaml.h HINTS ${YAML_INCLUDE_DIRS})
 if(NOT SPH_FUZZ_YAML_LIB OR NOT SPH_FUZZ_YAML_INCLUDE)
   message(FATAL_ERROR "SPH_FUZZ=ON: libyaml not found for the fuzzing build")
 endif()
-# and the solver's reader of its resume snapshot, with what it calls
-list(APPEND fuzz_sources ${PROJECT_SOURCE_DIR}/sphsolve/resume.c
-     ${PROJECT_SOURCE_DIR}/sphsolve/particles.c)
+# and the solver's reader of its resume snapshot, with what it calls (the
+# moving objects' state words and what their kinds call)
+set(S ${PROJECT_SOURCE_DIR}/sphsolve)
+list(APPEND fuzz_sources ${S}/resume.c ${S}/particles.c ${S}/objects/objects.c ${S}/objects/gate.c
+     ${S}/objects/paddle.c ${S}/boundary/normals.c)
 add_library(sphfuzz STATIC ${fuzz_sources})
 target_include_directories(sphfuzz PUBLIC ${PROJECT_SOURCE_DIR}/formats ${PROJECT_SOURCE_DIR}/sphgen
                            ${PROJECT_SOURCE_DIR}/sphsolve PRIVATE ${SPH_FUZZ_YAML_INCLUDE})
