@@ -23,6 +23,7 @@ add_library(sphformats STATIC
     io_wedge.c
     io_ini_pos_vel.c
     io_paddle_motion.c
+    io_wedge_motion.c
 )
 target_include_directories(sphformats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sphformats PUBLIC m)

@@ -20,6 +20,9 @@ void case_free(struct sph_case *c)
     free(c->bodies.v);
     free(c->fills.v);
     free(c->set_particles.v);
+    for (size_t i = 0; i < c->carried.n; i++)
+        free(c->carried.v[i].text);
+    free(c->carried.v);
     io_ini_pos_vel_free(&c->external);
     memset(c, 0, sizeof *c);
 }

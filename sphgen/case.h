@@ -74,6 +74,14 @@ struct case_wedge {
     int line;
 };
 
+/* A file the solver reads by name from the run directory (a paddle's or
+ * the wedge's motion table): sphgen writes a copy beside its outputs. */
+struct case_carried {
+    char name[256];
+    char *text;
+    size_t len;
+};
+
 struct case_body {
     int type; /* enum case_body_type */
     float xdim, zdim;                       /* square */
@@ -161,6 +169,7 @@ struct sph_case {
     CASE_ARRAY(struct case_body) bodies;
     int has_wedge;
     struct case_wedge wedge;
+    CASE_ARRAY(struct case_carried) carried; /* case_load_files */
 
     /* geometry 3: the particles of INI_POS_VEL and where it was found
      * (case_load.c) */
@@ -204,10 +213,14 @@ void case_init(struct sph_case *c);
 void case_free(struct sph_case *c);
 
 /* The files a case refers to without naming a path: INI_POS_VEL (external
- * geometry) and the motion files of type-3 paddles. Each is looked up in
- * the current directory, then beside the case file (case_path; NULL for
- * standard input); notes (may be NULL) says which was used. A missing or
- * malformed file is SPH_EINPUT naming the case line and the file. */
+ * geometry), the motion files of type-3 paddles and the sliding wedge's
+ * motion table (Benchmark_4_run30.txt, which the legacy's solver reads).
+ * Each is looked up in the current directory, then beside the case file
+ * (case_path; NULL for standard input); notes (may be NULL) says which was
+ * used. A missing or malformed file is SPH_EINPUT naming the case line and
+ * the file, except the wedge's table, which only the solver needs: its
+ * absence is a warning on stderr. The motion files are kept in
+ * c->carried for the outputs. */
 enum sph_status case_load_files(struct sph_case *c, const char *case_path, FILE *notes,
                                 struct sph_err *err);
 

@@ -120,6 +120,12 @@ enum sph_status gen_outputs(const struct gen *g, struct outset *set, struct sph_
         io_bodies_write(sb, &g->bodies_file);
     }
 
+    /* the motion tables the solver reads by name, beside the rest */
+    for (size_t i = 0; i < c->carried.n; i++) {
+        ADD(c->carried.v[i].name);
+        sb_append(sb, c->carried.v[i].text, c->carried.v[i].len);
+    }
+
     ADD("INDAT");
     struct sph_indat indat;
     gen_indat(g, &indat);

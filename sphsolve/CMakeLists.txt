@@ -20,6 +20,7 @@ set(SPH_SOLVER_SOURCES
     objects/objects.c
     objects/gate.c
     objects/paddle.c
+    objects/wedge.c
     filter/filter_shepard.c
     filter/filter_mls.c
     integrator/stages.c

@@ -19,6 +19,8 @@
 #include "objects/objects.h"
 #include "objects/paddle.h"
 #include "io_paddle_motion.h"
+#include "io_wedge_motion.h"
+#include "objects/wedge.h"
 #include "options_table.h"
 #include "particles.h"
 #include "resume.h"
@@ -350,6 +352,68 @@ static enum sph_status load_paddles(struct sph_run *run, struct sph_err *err)
     return st;
 }
 
+/* The sliding wedge: every moving boundary, driven by the motion table
+ * the legacy reads by its fixed name beside the case's files. */
+#define WEDGE_MOTION_FILE "Benchmark_4_run30.txt"
+static enum sph_status add_wedge(struct sph_run *run, const struct sph_wedge_file *f,
+                                 const char *path, struct sph_err *err)
+{
+    const struct sph_params *k = &run->par;
+    if (k->nb <= k->nbf)
+        return sph_fail(err, SPH_EINPUT,
+                        "%s:1: iopt_RaichlenWedge: 1 asks for a sliding wedge, but the case has "
+                        "no moving boundary particles (nb = nbf = %d)",
+                        path, k->nbf);
+    char *mpath = sph_path_join(run->dir, WEDGE_MOTION_FILE), *text = NULL;
+    size_t len = 0;
+    struct sph_wedge_motion mo = {0};
+    struct sph_object o = {.kind = OBJECT_WEDGE, .first = k->nbf + 1, .last = k->nb};
+    struct sph_wedge *w = &o.u.wedge;
+    const size_t np = (size_t)(k->nb - k->nbf);
+    enum sph_status st = SPH_OK;
+    if (!mpath) {
+        st = sph_fail(err, SPH_EFAIL, "out of memory");
+        goto out;
+    }
+    if ((st = sph_read_file(mpath, &text, &len, err))) {
+        sph_err_prefix(err, "%s:1: a sliding wedge needs its motion table " WEDGE_MOTION_FILE
+                       " beside it",
+                       path);
+        goto out;
+    }
+    if ((st = io_wedge_motion_read(text, len, mpath, &mo, err)))
+        goto out;
+    w->slope = (sph_real)f->bed_slope;
+    w->t = malloc(2 * mo.n * sizeof *w->t);
+    w->x0 = malloc(2 * np * sizeof *w->x0);
+    if (!w->t || !w->x0) {
+        st = sph_fail(err, SPH_EFAIL, "out of memory for the wedge");
+        goto out;
+    }
+    w->n = mo.n;
+    w->x = w->t + mo.n;
+    w->z0 = w->x0 + np;
+    for (size_t r = 0; r < mo.n; r++) {
+        w->t[r] = (sph_real)mo.t[r];
+        w->x[r] = (sph_real)mo.x_cm[r] * R(0.01); /* cm to m */
+    }
+    /* in working precision, as the legacy keeps them */
+    for (size_t m = 0; m < np; m++) {
+        const size_t i = (size_t)run->p.slot[(size_t)k->nbf + m];
+        w->x0[m] = (sph_real)run->p.x[i];
+        w->z0[m] = (sph_real)run->p.z[i];
+    }
+    if ((st = objects_add(run, &o, err)))
+        goto out;
+    o.u.wedge = (struct sph_wedge){0}; /* the list owns it now */
+out:
+    wedge_free(&o);
+    io_wedge_motion_free(&mo);
+    free(text);
+    free(mpath);
+    return st;
+}
+
 static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
 {
     char *text, *path;
@@ -392,10 +456,7 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
         struct sph_wedge_file w;
         st = io_wedge_read(text, len, path, &w, err);
         if (!st && w.flag == 1)
-            st = sph_fail(err, SPH_EINPUT,
-                          "%s:1: iopt_RaichlenWedge: expected 0 (sliding wedges are not "
-                          "implemented yet), got '1'",
-                          path);
+            st = add_wedge(run, &w, path, err);
         free(text);
     }
     free(path);
@@ -449,14 +510,24 @@ static enum sph_status load_walls(struct sph_run *run, struct sph_err *err)
     if (!st && (!(prev = malloc((n ? n : 1) * sizeof *prev)) ||
                 !(next = malloc((n ? n : 1) * sizeof *next))))
         st = sph_fail(err, SPH_EFAIL, "out of memory");
+    /* The legacy generator points the wedge's last particle at the
+     * particle after it, the first fluid particle, and the legacy's normal
+     * there leans towards that particle's start-up position: legacy-exact
+     * does the same; the default build ends the wall there instead. */
+    const int last = SPH_LEGACY_EXACT ? run->par.np : nb;
     for (size_t i = 0; !st && i < n; i++) {
-        if (rows[i].prev < 1 || rows[i].prev > nb || rows[i].next < 1 || rows[i].next > nb)
+        int pv = rows[i].prev, nx = rows[i].next;
+        if (!SPH_LEGACY_EXACT && pv == nb + 1)
+            pv = (int)i + 1;
+        if (!SPH_LEGACY_EXACT && nx == nb + 1)
+            nx = (int)i + 1;
+        if (pv < 1 || pv > last || nx < 1 || nx > last)
             st = sph_fail(err, SPH_EINPUT,
-                          "%s:%zu: neighbours: expected boundary particles 1..%d, got '%d %d'",
-                          path, i + 1, nb, rows[i].prev, rows[i].next);
+                          "%s:%zu: neighbours: expected particles 1..%d, got '%d %d'", path,
+                          i + 1, last, rows[i].prev, rows[i].next);
         else {
-            prev[i] = rows[i].prev - 1;
-            next[i] = rows[i].next - 1;
+            prev[i] = pv - 1;
+            next[i] = nx - 1;
         }
     }
     if (!st)
@@ -637,8 +708,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
         if (found) {
             run->resumed = 1;
             SPH_TRY(load_objects(run, err));
-            SPH_TRY(resume_read_objects(run, err));
             SPH_TRY(load_walls(run, err));
+            SPH_TRY(resume_read_objects(run, err));
             SPH_TRY(capacity_check_disk(run, err));
             return cells_setup(run, err);
         }

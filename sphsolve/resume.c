@@ -35,6 +35,10 @@
     X(txx) X(txz) X(tzz) X(u_prev) X(w_prev) X(rho_prev) X(te_prev) X(du_o) X(dw_o) X(drho_o)    \
     X(du_m1) X(dw_m1) X(drho_m1)
 
+/* the repulsive walls' geometry (kept, not recomputed: the legacy
+ * computes some walls' normals once, from the start-up positions) */
+#define RESUME_WALL_FIELDS(X) X(xn) X(zn) X(xt) X(zt) X(d_prev) X(d_next)
+
 #define OFFSET(f) offsetof(struct sph_run, f),
 static const size_t real_at[] = {RESUME_REALS(OFFSET)};
 static const size_t int_at[] = {RESUME_INTS(OFFSET)};
@@ -143,6 +147,11 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err)
         if (o.npos)
             PUT(name, POS_TYPE, o.npos, o.pos)
     }
+#define PUT_WALL(f)                                                                               \
+    if (run->walls.n)                                                                             \
+        PUT("walls." #f, REAL_TYPE, run->walls.n, run->walls.f)
+    RESUME_WALL_FIELDS(PUT_WALL)
+#undef PUT_WALL
 #undef PUT_POS
 #undef PUT_REAL
 #undef PUT_INT
@@ -369,6 +378,12 @@ enum sph_status resume_read_objects(struct sph_run *run, struct sph_err *err)
             sph_err_prefix(err, "%s: the state of object %zu (%s)", path, k + 1,
                            objects_kind_words((enum sph_object_kind)run->objects.v[k].kind));
     }
+#define GET_WALL(f)                                                                               \
+    if (!st && run->walls.n &&                                                                    \
+        (st = io_resume_get(&r, "walls." #f, REAL_TYPE, run->walls.n, run->walls.f, err)))        \
+        sph_err_prefix(err, "%s: the repulsive walls' geometry", path);
+    RESUME_WALL_FIELDS(GET_WALL)
+#undef GET_WALL
     io_resume_free(&r);
     free(text);
     free(path);

@@ -19,8 +19,9 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err);
  * *found = 0 when the directory has no snapshot (the run had written no
  * PART file yet: it starts from the beginning). */
 enum sph_status resume_read(struct sph_run *run, int *found, struct sph_err *err);
-/* The moving objects' state from RESUME.bin, once the objects are loaded
- * from the case's files (resume_read came first). */
+/* The moving objects' state and the repulsive walls' geometry from
+ * RESUME.bin, once the objects and walls are loaded from the case's files
+ * (resume_read came first). */
 enum sph_status resume_read_objects(struct sph_run *run, struct sph_err *err);
 /* A new run: an older run's snapshot no longer describes the directory. */
 enum sph_status resume_discard(struct sph_run *run, struct sph_err *err);

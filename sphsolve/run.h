@@ -129,12 +129,23 @@ struct sph_paddle {
     sph_real *motion_t, *motion_x, *motion_u;
 };
 
+/* The sliding wedge (objects/wedge.h): its motion table, in metres, and
+ * its particles' start-up positions (x then z, rounded to working
+ * precision as the legacy keeps them). */
+struct sph_wedge {
+    sph_real slope;   /* bslope: dz/dx of the bed it slides down */
+    size_t n;         /* the table (one allocation) */
+    sph_real *t, *x;  /* time and travel, m */
+    sph_pos *x0, *z0; /* one allocation, x0 then z0 */
+};
+
 struct sph_object {
     int kind; /* enum sph_object_kind */
     int first, last;
     union {
         struct sph_gate gate;
         struct sph_paddle paddle;
+        struct sph_wedge wedge;
     } u;
 };
 

@@ -137,6 +137,9 @@ endforeach()
 sph_test(case7_paddle_file LABEL gen
          COMMAND bash -c "bash \"$1\" | cmp - \"$2\" && echo ok: FocusWavePaddle.dat is what the script writes"
                  _ ${SPH_CASES}/Case7/focused_wave_paddle.sh ${SPH_CASES}/Case7/FocusWavePaddle.dat)
+sph_test(case4_wedge_file LABEL gen
+         COMMAND bash -c "bash \"$1\" | cmp - \"$2\" && echo ok: Benchmark_4_run30.txt is what the script writes"
+                 _ ${SPH_CASES}/Case4/wedge_motion.sh ${SPH_CASES}/Case4/Benchmark_4_run30.txt)
 
 # synthetic cases: byte-identical where the legacy generator accepted the
 # input, refused (exit 2, the line named, no files) where it stopped.
@@ -311,9 +314,13 @@ foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0")
                    ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/${ref} whole ${tmax})
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
+# the sliding wedge (Case4) follows its motion table
+sph_test(wedge_Case4 LABEL agreement
+         COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case4/Case4.txt 0.05)
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
 foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
-          "Case3;sphsolve;0.5")
+          "Case3;sphsolve;0.5" "Case4;sphsolve;0.15")
   list(GET r 0 name)
   list(GET r 1 solver)
   list(GET r 2 tmax)
@@ -323,7 +330,7 @@ foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolv
                    $<TARGET_FILE:sphcompare> ${SPH_CASES}/${case}/${case}.txt ${tmax})
 endforeach()
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
-set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 PROPERTIES LABELS
+set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4 PROPERTIES LABELS
                      "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>

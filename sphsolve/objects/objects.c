@@ -4,6 +4,7 @@
 
 #include "gate.h"
 #include "paddle.h"
+#include "wedge.h"
 
 enum sph_status objects_add(struct sph_run *run, const struct sph_object *o, struct sph_err *err)
 {

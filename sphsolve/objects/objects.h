@@ -14,7 +14,8 @@
 #include "../run.h"
 
 /* X(KIND, name, "words") */
-#define SPH_OBJECT_KINDS(X) X(GATE, gate, "moving gate") X(PADDLE, paddle, "wavemaker paddle")
+#define SPH_OBJECT_KINDS(X)                                                                       \
+    X(GATE, gate, "moving gate") X(PADDLE, paddle, "wavemaker paddle") X(WEDGE, wedge, "sliding wedge")
 
 enum sph_object_kind {
 #define SPH_OBJECT_ENUM(KIND, name, words) OBJECT_##KIND,

@@ -87,9 +87,19 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
  * the candidates' fields are read as consecutive memory once, instead of
  * pair by pair. Appends the pairs of i with entries [j0, j1) of the
  * kind-k2 lists to b (room for j1 - j0 + SPH_SEARCH_SLACK entries);
- * returns their number. */
-static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int i,
-                                   sph_pos xi, sph_pos zi, struct pair_batch *b)
+ * returns their number. One copy per set of term groups, so that the
+ * inputs of groups a run lacks cost no test in the loop. */
+#define FORCE_DEFINE_SEARCH(name, GROUPS)                                                         \
+    static inline int FORCE_FN(search_##name)(const struct sph_run *run, int k2, int j0, int j1,  \
+                                              int i, sph_pos xi, sph_pos zi, struct pair_batch *b) \
+    {                                                                                             \
+        PAIR_WHEN_DECLARE_GROUPS(run, GROUPS);                                                    \
+        return FORCE_FN(search_body)(run, k2, j0, j1, i, xi, zi, b, tensile, sps, grad);          \
+    }
+static inline __attribute__((always_inline)) int
+FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int i, sph_pos xi,
+                      sph_pos zi, struct pair_batch *b, const int tensile, const int sps,
+                      const int grad)
 {
     const struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -99,8 +109,10 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
     const __m512d vxi = _mm512_set1_pd(xi), vzi = _mm512_set1_pd(zi);
     const __m512d vlim = _mm512_set1_pd(run->par.fourh2), vmin = _mm512_set1_pd(1.e-18);
     const __m256i vi = _mm256_set1_epi32(i);
-    PAIR_WHEN_DECLARE(run);
     (void)v;
+    (void)tensile;
+    (void)sps;
+    (void)grad;
     /* per input: i's value, broadcast, and (in locals: the vector stores
      * may alias anything, so pointers read through memory would be
      * reloaded on every iteration) the batch column and the field read */
@@ -153,6 +165,20 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
 #undef PUT
 #undef FIELD
     return n - n0;
+}
+PAIR_GROUP_SETS(FORCE_DEFINE_SEARCH)
+#undef FORCE_DEFINE_SEARCH
+
+static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int i,
+                                   sph_pos xi, sph_pos zi, struct pair_batch *b)
+{
+    const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
+#define FORCE_SEARCH_CALL(name, GROUPS)                                                           \
+    if (groups == (GROUPS))                                                                       \
+        return FORCE_FN(search_##name)(run, k2, j0, j1, i, xi, zi, b);
+    PAIR_GROUP_SETS(FORCE_SEARCH_CALL)
+#undef FORCE_SEARCH_CALL
+    return 0;
 }
 #endif
 

@@ -65,11 +65,12 @@ static inline unsigned pair_term_groups(int viscosity)
 
 /* The run constants the `when` column of an input list may name: tensile
  * (the kernel's correction), sps and grad (the groups above). */
-#define PAIR_WHEN_DECLARE(run)                                                                    \
+#define PAIR_WHEN_DECLARE(run) PAIR_WHEN_DECLARE_GROUPS(run, pair_term_groups(SPH_OPT(run, viscosity)))
+/* the same with the groups given: a constant in code compiled per group set */
+#define PAIR_WHEN_DECLARE_GROUPS(run, GROUPS)                                                     \
     const int tensile = (run)->par.tensile;                                                       \
-    const unsigned pair_groups_ = pair_term_groups(SPH_OPT(run, viscosity));                      \
-    const int sps = (pair_groups_ & PAIR_GROUP_SPS) != 0;                                         \
-    const int grad = (pair_groups_ & PAIR_GROUP_GRAD) != 0;                                       \
+    const int sps = ((GROUPS) & PAIR_GROUP_SPS) != 0;                                             \
+    const int grad = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                           \
     (void)tensile;                                                                                \
     (void)sps;                                                                                    \
     (void)grad

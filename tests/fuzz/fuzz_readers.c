@@ -40,6 +40,7 @@
 #include "io_ini_pos_vel.h"
 #include "io_objects.h"
 #include "io_paddle_motion.h"
+#include "io_wedge_motion.h"
 #include "io_part.h"
 #include "io_restart.h"
 #include "io_resume.h"
@@ -314,6 +315,20 @@ static void fuzz_paddle_motion(const char *text, size_t len)
     io_paddle_motion_free(&m);
 }
 
+static void fuzz_wedge_motion(const char *text, size_t len)
+{
+    struct sph_wedge_motion m;
+    struct sph_err err;
+    if (!checked(io_wedge_motion_read(text, len, NAME, &m, &err), &err)) {
+        if (m.n < 1 || !m.t || !m.x_cm)
+            die("a wedge motion accepted without a record", NULL);
+        for (size_t i = 1; i < m.n; i++)
+            if (m.t[i] < m.t[i - 1])
+                die("a wedge motion accepted with decreasing times", NULL);
+    }
+    io_wedge_motion_free(&m);
+}
+
 static void fuzz_bodies(const char *text, size_t len)
 {
     struct sph_bodies_file b;
@@ -575,6 +590,7 @@ static const struct fuzz_reader readers[] = {
     {"resume", fuzz_resume},
     {"ini_pos_vel", fuzz_ini_pos_vel},
     {"paddle_motion", fuzz_paddle_motion},
+    {"wedge_motion", fuzz_wedge_motion},
 };
 
 static const struct fuzz_reader *find_reader(const char *name)

@@ -91,12 +91,14 @@ set(fuzz_ini_pos_vel 4096 "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/external/IN
 set(fuzz_paddle_motion 4096 "${SPH_CASES}/Case7/FocusWavePaddle.dat"
     "${CMAKE_CURRENT_SOURCE_DIR}/data/branches/file_paddle/motion.dat"
     "${L}/cases/Case7/FocusWavePaddle.dat")
+set(fuzz_wedge_motion 16384 "${SPH_CASES}/Case4/Benchmark_4_run30.txt"
+    "${L}/cases/Case4/Benchmark_4_run30.txt")
 # failures inside these libraries do not count (run_fuzz.sh --foreign):
 # libhdf5 and the compression libraries it calls
 set(fuzz_h5_foreign "libhdf5|libz|libsz|libaec")
 
 set(SPH_FUZZ_READERS case_legacy gen case_yaml indat part restart normals wavemaker wavemakers gate obstacle
-    wedge bodies dt energy matlabin h5 resume ini_pos_vel paddle_motion)
+    wedge bodies dt energy matlabin h5 resume ini_pos_vel paddle_motion wedge_motion)
 foreach(r IN LISTS SPH_FUZZ_READERS)
   add_executable(fuzz_${r} ${FZ}/fuzz_readers.c)
   target_compile_definitions(fuzz_${r} PRIVATE FUZZ_READER=${r})

@@ -21,10 +21,11 @@ gen() { # gen INPUT DIR
         return 1
     fi
 }
-# the files the case uses by name (a paddle motion file) lie beside the
-# case; the fresh conversion finds them beside itself too
+# the files the case uses by name (a paddle's or the wedge's motion file)
+# lie beside the case; the fresh conversion finds them beside itself too
 for f in "$(dirname "$txt")"/*; do
-    case $f in *.txt | *.yaml | *.yml | *.sh) ;; *) ln -s "$(realpath "$f")" "$work/" ;; esac
+    [ "$(realpath "$f")" = "$(realpath "$txt")" ] && continue
+    case $f in *.yaml | *.yml | *.sh) ;; *) ln -s "$(realpath "$f")" "$work/" ;; esac
 done
 "$sphgen" --to-yaml "$txt" > "$work/fresh.yaml" 2> "$work/convert.stderr" ||
     { echo "FAIL: sphgen --to-yaml $txt exited with $?"; cat "$work/convert.stderr"; exit 1; }
