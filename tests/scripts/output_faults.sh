@@ -109,9 +109,9 @@ sed -i "31s/.*/0.05/" "$work/run/INDAT"
 "$sphsolve" -q "$work/run" || { echo "FAIL: the run before the restart exited $?"; fail=1; }
 sed -i -e "31s/.*/0.1/" -e "37s/.*/           1/" "$work/run/INDAT"
 limit=1000
-while [ $(($(stat -c %s "$work/run/DT") + 100)) -lt $((limit * 1024 - 30)) ]; do
-    echo "   0.00000000       0.00000000       0.00000000       0.00000000    " >> "$work/run/DT"
-done
+pad="   0.00000000       0.00000000       0.00000000       0.00000000    "
+short=$((limit * 1024 - 30 - 100 - $(stat -c %s "$work/run/DT")))
+[ "$short" -gt 0 ] && yes "$pad" | head -n $(((short + ${#pad}) / (${#pad} + 1))) >> "$work/run/DT"
 head -c $((limit * 1024 - 30 - $(stat -c %s "$work/run/DT") - 1)) /dev/zero | tr '\0' ' ' >> "$work/run/DT"
 echo >> "$work/run/DT"
 before=$(stat -c %s "$work/run/DT")
