@@ -23,6 +23,7 @@ set(SPH_SOLVER_SOURCES
     objects/wedge.c
     filter/filter_shepard.c
     filter/filter_mls.c
+    vorticity/vorticity.c
     integrator/stages.c
     integrator/predictor_corrector.c
     integrator/symplectic.c

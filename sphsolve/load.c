@@ -86,8 +86,8 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
         if (d->i_periodicOBs[a] != 0)
             return bad_int(x, per[a], "0 (periodic boundaries are not implemented yet)",
                            d->i_periodicOBs[a], err);
-    if (d->i_vort != 0)
-        return bad_int(x, "i_vort", "0 (vorticity output is not implemented yet)", d->i_vort, err);
+    if (d->i_vort != 0 && d->i_vort != 1)
+        return bad_int(x, "i_vort", "0 or 1 (write VORT files)", d->i_vort, err);
     if (d->i_restartRun < 0 || d->i_restartRun > 3)
         return bad_int(x, "i_restartRun", "0, 1, 2 or 3", d->i_restartRun, err);
     if (d->np < 1)

@@ -10,6 +10,7 @@
 
 #include "energy.h"
 #include "fileio.h"
+#include "ftn_number.h"
 #include "io_dt.h"
 #include "io_energy.h"
 #include "io_h5.h"
@@ -348,12 +349,34 @@ static enum sph_status poute(struct sph_run *run, const char *name, int text, st
     return st;
 }
 
+/* VORT_nnnn (i_vort = 1): one value per particle in case order, 0 for the
+ * boundaries, du/dz - dw/dx of the output step's last stage for the fluid */
+static enum sph_status output_vort(struct sph_run *run, struct sph_err *err)
+{
+    const struct sph_particles *p = &run->p;
+    char name[32];
+    snprintf(name, sizeof name, "VORT_%04d", run->ngrab);
+    struct strbuf sb;
+    sb_init(&sb);
+    for (size_t k = 0; k < p->n; k++) {
+        const size_t i = (size_t)p->slot[k];
+        const sph_real v = (int)k < run->par.nb ? R(0.0) : p->curl_a[i] - p->curl_b[i];
+        ftn_e(&sb, (double)v, 16, 8);
+        sb_putc(&sb, '\n');
+    }
+    enum sph_status st = write_whole(run, name, &sb, err);
+    sb_free(&sb);
+    return st;
+}
+
 enum sph_status output_part(struct sph_run *run, struct sph_err *err)
 {
     char name[32];
     snprintf(name, sizeof name, "PART_%04d", run->ngrab);
     const struct sph_particles *p = &run->p;
     enum sph_status st = poute(run, name, run->out_legacy, err);
+    if (!st && run->out_legacy && p->curl_a)
+        st = output_vort(run, err);
     if (!st)
         st = output_h5_snapshot(run, run->ngrab, p->x, p->z, p->u, p->w, p->rho, p->p, err);
     if (st)

@@ -11,7 +11,8 @@
 #define SPS_FIELDS(X) X(dudx) X(dudz) X(dwdx) X(dwdz) X(txx) X(txz) X(tzz)
 #define VERLET_FIELDS(X) X(u_prev) X(w_prev) X(rho_prev) X(te_prev)
 #define BEEMAN_FIELDS(X) X(du_o) X(dw_o) X(drho_o) X(du_m1) X(dw_m1) X(drho_m1)
-#define OPTIONAL_FIELDS(X) SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X)
+#define VORTICITY_FIELDS(X) X(curl_a) X(curl_b)
+#define OPTIONAL_FIELDS(X) SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -56,6 +57,9 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (SPH_OPT(run, integrator) == INTEGRATOR_BEEMAN) {
         BEEMAN_FIELDS(ALLOC)
+    }
+    if (run->par.vorticity == 1) {
+        VORTICITY_FIELDS(ALLOC)
     }
 #undef ALLOC
     if (bad)

@@ -64,6 +64,10 @@ struct sph_particles {
      * step's */
     sph_real *u_prev, *w_prev, *rho_prev, *te_prev;
     sph_real *du_o, *dw_o, *drho_o, *du_m1, *dw_m1, *drho_m1;
+    /* only with vorticity output (i_vort = 1; NULL otherwise): the two
+     * halves of du/dz - dw/dx, summed at the stages of output steps
+     * (vorticity/vorticity.c) */
+    sph_real *curl_a, *curl_b;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is

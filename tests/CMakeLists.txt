@@ -83,6 +83,7 @@ sph_test_program(test_pair_hand LABEL unit LIBS sphsolver)
 sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 sph_test_program(test_monaghan LABEL unit LIBS sphsolver)
 sph_test_program(test_sps LABEL unit LIBS sphsolver)
+sph_test_program(test_vorticity LABEL unit LIBS sphsolver)
 sph_test_program(test_eos LABEL unit LIBS sphsolver)
 sph_test_program(test_normals LABEL unit LIBS sphsolver)
 
@@ -318,6 +319,10 @@ endforeach()
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case4/Case4.txt 0.05)
+# VORT files with "write vorticity" (and none without; the PART files unchanged)
+sph_test(vorticity_Case1 LABEL agreement
+         COMMAND bash ${SCRIPTS}/vorticity.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${SPH_CASES}/Case1/Case1.txt)
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
 foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
           "Case3;sphsolve;0.5" "Case4;sphsolve;0.15")

@@ -6,7 +6,9 @@
  *
  * Before including, define FILTER_PAIR(run, i, j, drx, drz, wab) and
  * FILTER_SWEEP (the name prefix); this defines FILTER_SWEEP(run). The
- * kernel is chosen per batch (pair/pair_kernel.h). */
+ * kernel is chosen per batch (pair/pair_kernel.h). With FILTER_WITH_GRAD
+ * defined the pair body also gets grad W:
+ * FILTER_PAIR(run, i, j, drx, drz, wab, frx, frz). */
 #include "../pair/pair_kernel.h"
 #include "../pair_batch.h"
 
@@ -49,9 +51,15 @@ static void FILTER_CAT(FILTER_SWEEP, _batch)(struct sph_run *run, struct filter_
         b->drx[q] = x[b->i[q]] - x[b->j[q]];
         b->drz[q] = z[b->i[q]] - z[b->j[q]];
     }
+#ifdef FILTER_WITH_GRAD
+    pair_kernel_grad_pass(run, b);
+    for (int q = 0; q < n; q++)
+        FILTER_PAIR(run, b->i[q], b->j[q], b->drx[q], b->drz[q], b->wab[q], b->frx[q], b->frz[q]);
+#else
     pair_kernel_pass(run, b);
     for (int q = 0; q < n; q++)
         FILTER_PAIR(run, b->i[q], b->j[q], b->drx[q], b->drz[q], b->wab[q]);
+#endif
     b->n = 0;
 }
 

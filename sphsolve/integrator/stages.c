@@ -6,6 +6,7 @@
 #include "../parallel.h"
 #include "../timestep.h"
 #include "../viscosity/sps_stress.h"
+#include "../vorticity/vorticity.h"
 
 enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
 {
@@ -17,6 +18,8 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     interaction_forces(run);
     if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
         sps_stresses(run);
+    if (run->ipoute && run->p.curl_a)
+        vorticity_sweep(run);
     return SPH_OK;
 }
 
