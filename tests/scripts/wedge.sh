@@ -5,7 +5,8 @@
 # table's travel interpolated at t (cm to m; at most two steps earlier), x0,
 # z0 its IPART position (to the 8 digits of the PART format) and s
 # the bed slope of Tsunami_Landslide.txt; its velocity points down the slope
-# (w = s u, u < 0 once it moves). sphgen copies the table beside its outputs.
+# (w = s u, u < 0 once it moves). sphgen copies the table beside its outputs;
+# without it sphsolve refuses the case (exit 2, naming the file).
 set -u
 sphgen=$1 sphsolve=$2 input=$3 tmax=$4
 work=$(mktemp -d)
@@ -14,6 +15,15 @@ die() { echo "FAIL: $*"; exit 1; }
 (cd "$work" && mkdir run && cd run && "$sphgen" -q "$input") || die "sphgen"
 [ -s "$work/run/Benchmark_4_run30.txt" ] || die "sphgen did not copy the wedge's motion table"
 sed -i "31s/.*/$tmax/" "$work/run/INDAT"
+# without its table the run is refused before it writes anything
+cp -r "$work/run" "$work/notable" && rm "$work/notable/Benchmark_4_run30.txt"
+"$sphsolve" -q "$work/notable" 2> "$work/err"
+rc=$?
+[ $rc -eq 2 ] || die "a wedge without its table: exit $rc, want 2"
+grep -qE "Tsunami_Landslide.txt:1: a sliding wedge needs its motion table Benchmark_4_run30.txt beside it.*Benchmark_4_run30.txt: cannot open" "$work/err" ||
+    die "a wedge without its table: $(cat "$work/err")"
+ls "$work/notable" | grep -q '^PART_' && die "a wedge without its table: PART files written"
+echo "ok: without its table: $(cat "$work/err")"
 "$sphsolve" -q "$work/run" || die "sphsolve exited with $?"
 n=$(ls "$work/run" | grep -c '^PART_[0-9]*$')
 [ "$n" -ge 3 ] || die "expected at least 3 PART files, got $n"
