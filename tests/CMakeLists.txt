@@ -315,6 +315,11 @@ foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0")
                    ${SPH_CASES}/Case${c}/Case${c}.txt ${SPH_LEGACY_DIR}/runs/${ref} whole ${tmax})
   set_tests_properties(legacy_exact_whole_Case${c} PROPERTIES TIMEOUT 900)
 endforeach()
+# a tank of still water with repulsive (Monaghan) walls stays still: under
+# 2 % of sqrt(g H) after 1 s
+sph_test(still_tank_repulsive LABEL agreement
+         COMMAND bash ${SCRIPTS}/still_tank.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/still_tank_repulsive.txt 0.4)
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
