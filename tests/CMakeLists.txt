@@ -320,6 +320,11 @@ endforeach()
 sph_test(still_tank_repulsive LABEL agreement
          COMMAND bash ${SCRIPTS}/still_tank.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/still_tank_repulsive.txt 0.4)
+# the first sloshing mode of that tank (dynamic boundaries) keeps the period
+# of linear theory within 3 %
+sph_test(standing_wave LABEL agreement
+         COMMAND bash ${SCRIPTS}/standing_wave.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/hydrostatic_tank.txt)
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
