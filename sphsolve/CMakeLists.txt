@@ -24,6 +24,7 @@ set(SPH_SOLVER_SOURCES
     filter/filter_shepard.c
     filter/filter_mls.c
     vorticity/vorticity.c
+    kernel_correction/kernel_correction_kc.c
     integrator/stages.c
     integrator/predictor_corrector.c
     integrator/symplectic.c

@@ -12,7 +12,9 @@
 #define VERLET_FIELDS(X) X(u_prev) X(w_prev) X(rho_prev) X(te_prev)
 #define BEEMAN_FIELDS(X) X(du_o) X(dw_o) X(drho_o) X(du_m1) X(dw_m1) X(drho_m1)
 #define VORTICITY_FIELDS(X) X(curl_a) X(curl_b)
-#define OPTIONAL_FIELDS(X) SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X)
+#define KC_FIELDS(X) X(kc_scale)
+#define OPTIONAL_FIELDS(X)                                                                        \
+    SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -60,6 +62,9 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (run->par.vorticity == 1) {
         VORTICITY_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KC) {
+        KC_FIELDS(ALLOC)
     }
 #undef ALLOC
     if (bad)

@@ -41,6 +41,11 @@ void report_start(struct sph_run *run, const char *dir)
                                                                op->density_filter));
     if (op->density_filter)
         fprintf(o, " every %d steps", op->filter_period);
+    if (op->kernel_correction != KERNEL_CORRECTION_NONE)
+        fprintf(o, "; %s kernel correction",
+                sph_option_text(OPTION_AXIS_KERNEL_CORRECTION, op->kernel_correction));
+    if (k->vorticity == 1)
+        fprintf(o, "; vorticity output");
     fprintf(o, ";\n             %s viscosity, %.6g; %s EoS, rho0 = %.6g kg/m^3, "
                "gamma = %.6g, c0 = %.6g m/s;\n             boundaries: %s",
             sph_option_text(OPTION_AXIS_VISCOSITY, op->viscosity), (double)k->viscos_val,

@@ -68,6 +68,10 @@ struct sph_particles {
      * halves of du/dz - dw/dx, summed at the stages of output steps
      * (vorticity/vorticity.c) */
     sph_real *curl_a, *curl_b;
+    /* only with the KC kernel correction (NULL otherwise): 1 / sum_j V_j W_ij
+     * over the fluid (self included), the XSPH correction's normalisation
+     * (kernel_correction/kernel_correction_kc.c) */
+    sph_real *kc_scale;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is

@@ -84,6 +84,7 @@ sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 sph_test_program(test_monaghan LABEL unit LIBS sphsolver)
 sph_test_program(test_sps LABEL unit LIBS sphsolver)
 sph_test_program(test_vorticity LABEL unit LIBS sphsolver)
+sph_test_program(test_kernel_correction LABEL unit LIBS sphsolver)
 sph_test_program(test_eos LABEL unit LIBS sphsolver)
 sph_test_program(test_normals LABEL unit LIBS sphsolver)
 

@@ -8,57 +8,9 @@
  *    lattice gives here; so 2 Omega M to 1e-9, and M within 3 % of 1;
  *  - a pure strain u = a x, w = -a z and a uniform flow: 0 in the interior;
  *  - the boundary particles of a run get nothing (they are not summed). */
-#include <math.h>
-
-#include "cells.h"
-#include "check.h"
 #include "kernel/kernel.h"
-#include "load.h"
-#include "particles.h"
+#include "lattice.h"
 #include "vorticity/vorticity.h"
-
-enum { N = 30, NB = 20 };
-
-static void setup(struct sph_run *run, int kernel, struct sph_err *err)
-{
-    memset(run, 0, sizeof *run);
-    const double dx = 0.05;
-    run->opt.kernel = kernel;
-    run->opt.eos = EOS_TAIT;
-    run->par.np = NB + N * N;
-    run->par.nb = run->par.nbf = NB;
-    run->par.vorticity = 1;
-    run->par.h = (sph_real)(0.92 * sqrt(2.0) * dx);
-    run->par.dx0 = run->par.dz0 = (sph_real)dx;
-    run->par.lattice = 1;
-    run->par.gamma = 7;
-    run->par.B = 1;
-    run->par.rho0 = 1000;
-    params_derive(run);
-    run->log = stdout;
-    run->quiet = 1;
-    CHECK(particles_alloc(&run->p, (size_t)run->par.np, err) == SPH_OK);
-    CHECK(particles_alloc_options(run, err) == SPH_OK);
-    struct sph_particles *p = &run->p;
-    for (int k = 0; k < run->par.np; k++) {
-        if (k < NB) { /* a row of boundary particles under the fluid */
-            p->x[k] = (sph_pos)(k * dx);
-            p->z[k] = (sph_pos)(-dx);
-        } else {
-            p->x[k] = (sph_pos)(((k - NB) % N) * dx);
-            p->z[k] = (sph_pos)(((k - NB) / N) * dx);
-        }
-        p->rho[k] = 1000;
-        p->m[k] = (sph_real)(1000 * dx * dx);
-        p->pvol[k] = p->m[k] / p->rho[k];
-        p->flag[k] = 1;
-    }
-    CHECK(cells_init(run, err) == SPH_OK);
-    run->xmax_container = 1e30;
-    run->xmin_container = -1e30;
-    run->zmin_container = -1e30;
-    CHECK(cells_refresh(run, err) == SPH_OK);
-}
 
 /* the velocity field a u + b x + c z for both components, then the sum;
  * returns the largest deviation from `expect` in the interior */
@@ -117,7 +69,7 @@ int main(void)
     struct sph_err err;
     const int kernels[] = {KERNEL_CUBIC, KERNEL_WENDLAND, KERNEL_QUADRATIC};
     for (int k = 0; k < 3; k++) {
-        setup(&run, kernels[k], &err);
+        lattice_setup(&run, kernels[k], KERNEL_CORRECTION_NONE, 0, &err);
         const double omega = 1.5;
         double mean;
         const double m = moment(&run);

@@ -39,7 +39,7 @@ static inline sph_real corrector_x_rate(const struct sph_run *run, size_t i)
 #if SPH_LEGACY_EXACT
     return rate_x(run, i);
 #else
-    return run->p.uo[i] + run->par.eps * run->p.ux[i];
+    return run->p.uo[i] + xsph_x(run, i);
 #endif
 }
 
@@ -48,7 +48,7 @@ static inline sph_real corrector_z_rate(const struct sph_run *run, size_t i)
 #if SPH_LEGACY_EXACT
     return rate_z(run, i);
 #else
-    return run->p.wo[i] + run->par.eps * run->p.wx[i];
+    return run->p.wo[i] + xsph_z(run, i);
 #endif
 }
 

@@ -1,7 +1,7 @@
 /* The rates of change the integrators use, formed from the sweep sums as
  * the legacy's `ac` and `correct` form them (SOLVER_SPEC.md §2.3):
  * gravity on the fluid (times the in-domain flag), and the XSPH-corrected
- * velocity x' = u + eps sum. Computed where they are used, in the same
+ * velocity x' = u + eps sum (KC: eps sum / sum V W). Computed where they are used, in the same
  * operations, rather than stored. */
 #ifndef SPH_RATES_H
 #define SPH_RATES_H
@@ -18,15 +18,29 @@ static inline sph_real rate_w(const struct sph_run *run, size_t i)
     return run->p.az[i] + run->par.grz * (sph_real)run->p.flag[i];
 }
 
+/* the XSPH corrections eps sum, normalised by the KC kernel correction
+ * where it is on (times its 1 / sum V W, after the product, as the legacy) */
+static inline sph_real xsph_x(const struct sph_run *run, size_t i)
+{
+    const sph_real c = run->par.eps * run->p.ux[i];
+    return run->p.kc_scale ? c * run->p.kc_scale[i] : c;
+}
+
+static inline sph_real xsph_z(const struct sph_run *run, size_t i)
+{
+    const sph_real c = run->par.eps * run->p.wx[i];
+    return run->p.kc_scale ? c * run->p.kc_scale[i] : c;
+}
+
 /* position rates; at the stage's velocities, so use them before updating u, w */
 static inline sph_real rate_x(const struct sph_run *run, size_t i)
 {
-    return run->p.u[i] + run->par.eps * run->p.ux[i];
+    return run->p.u[i] + xsph_x(run, i);
 }
 
 static inline sph_real rate_z(const struct sph_run *run, size_t i)
 {
-    return run->p.w[i] + run->par.eps * run->p.wx[i];
+    return run->p.w[i] + xsph_z(run, i);
 }
 
 #endif

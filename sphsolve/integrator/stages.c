@@ -3,6 +3,7 @@
 #include "../cells.h"
 #include "../eos/eos.h"
 #include "../interaction.h"
+#include "../kernel_correction/kernel_correction_kc.h"
 #include "../parallel.h"
 #include "../timestep.h"
 #include "../viscosity/sps_stress.h"
@@ -18,6 +19,8 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     interaction_forces(run);
     if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
         sps_stresses(run);
+    if (run->p.kc_scale)
+        kernel_correction_kc(run);
     if (run->ipoute && run->p.curl_a)
         vorticity_sweep(run);
     return SPH_OK;
