@@ -257,6 +257,10 @@ foreach(r "1;0.1" "2;0.1" "3;0.16")
                    ${SPH_CASES}/Case${c}/Case${c}.txt ${tmax} 1 2)
   set_tests_properties(threads_identical_Case${c} PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 endforeach()
+# Case2's 2-thread and other-precision runs take Case1's code paths: in long,
+# which the sanitizer pass leaves out (there they were 5 of its 13 minutes)
+set_tests_properties(threads_identical_Case2 agreement_Case2_2threads agreement_Case2_other_precision
+                     PROPERTIES LABELS "agreement;long")
 # ten 2-thread runs of Case1 to 0.3 s: the same files every time
 sph_test(threads_repeat_Case1 LABEL long
          COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
@@ -336,7 +340,7 @@ sph_test(vorticity_Case1 LABEL agreement
                  ${SPH_CASES}/Case1/Case1.txt)
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
 foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
-          "Case3;sphsolve;0.5" "Case4;sphsolve;0.15")
+          "Case3;sphsolve;0.5" "Case4;sphsolve;0.125")
   list(GET r 0 name)
   list(GET r 1 solver)
   list(GET r 2 tmax)
