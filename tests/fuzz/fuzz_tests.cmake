@@ -41,10 +41,11 @@ if(NOT SPH_FUZZ_YAML_LIB OR NOT SPH_FUZZ_YAML_INCLUDE)
   message(FATAL_ERROR "SPH_FUZZ=ON: libyaml not found for the fuzzing build")
 endif()
 # and the solver's reader of its resume snapshot, with what it calls (the
-# moving objects' state words and what their kinds call)
+# moving objects' state words: every object kind, and what the kinds call)
 set(S ${PROJECT_SOURCE_DIR}/sphsolve)
-list(APPEND fuzz_sources ${S}/resume.c ${S}/particles.c ${S}/objects/objects.c ${S}/objects/gate.c
-     ${S}/objects/paddle.c ${S}/boundary/normals.c)
+file(GLOB fuzz_object_sources CONFIGURE_DEPENDS ${S}/objects/*.c)
+list(APPEND fuzz_sources ${S}/resume.c ${S}/particles.c ${fuzz_object_sources}
+     ${S}/boundary/normals.c)
 add_library(sphfuzz STATIC ${fuzz_sources})
 target_include_directories(sphfuzz PUBLIC ${PROJECT_SOURCE_DIR}/formats ${PROJECT_SOURCE_DIR}/sphgen
                            ${PROJECT_SOURCE_DIR}/sphsolve PRIVATE ${SPH_FUZZ_YAML_INCLUDE})
