@@ -16,6 +16,8 @@ void params_derive(struct sph_run *run)
     k->i_gamma = (int)lround((double)k->gamma);
     k->vnorm_mass = k->lattice == 1 ? R(1.0) : k->lattice == 2 ? R(0.5) : R(0.0);
     k->nstart = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? k->nb + 1 : 1;
+    /* with KC the XSPH sums become the corrections themselves (eps sum / S) */
+    k->xsph_eps = SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KC ? R(1.0) : k->eps;
     /* the repulsive wall force's strength (SOLVER_SPEC.md §1.3 item 5) */
     if (SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE) {
         const sph_real beta = k->coef / R(10.0);

@@ -22,6 +22,7 @@ struct sph_params {
     int restart;
     int vorticity;
     sph_real h_swl, B, gamma, coef, eps, rho0, viscos_val, visc_wall;
+    sph_real xsph_eps; /* the XSPH sums' factor in the rates: eps, or 1 with KC */
     sph_real vlx, vlz, dx0, dz0;
     sph_real h, dt_initial, tmax, out, trec_ini, dtrec_det, t_sta_det, t_end_det;
     sph_real cfl;
@@ -69,8 +70,8 @@ struct sph_particles {
      * (vorticity/vorticity.c) */
     sph_real *curl_a, *curl_b;
     /* only with the KC kernel correction (NULL otherwise): 1 / sum_j V_j W_ij
-     * over the fluid (self included), the XSPH correction's normalisation
-     * (kernel_correction/kernel_correction_kc.c) */
+     * over the fluid (self included), the XSPH correction's normalisation,
+     * which then turns ux, wx into eps ux / S (kernel_correction_kc.c) */
     sph_real *kc_scale;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for

@@ -18,18 +18,17 @@ static inline sph_real rate_w(const struct sph_run *run, size_t i)
     return run->p.az[i] + run->par.grz * (sph_real)run->p.flag[i];
 }
 
-/* the XSPH corrections eps sum, normalised by the KC kernel correction
- * where it is on (times its 1 / sum V W, after the product, as the legacy) */
+/* the XSPH corrections eps sum; with the KC kernel correction the sums
+ * already hold eps sum / S (kernel_correction_kc.c) and xsph_eps is 1, so
+ * this loop has no branch and 1 x c is c */
 static inline sph_real xsph_x(const struct sph_run *run, size_t i)
 {
-    const sph_real c = run->par.eps * run->p.ux[i];
-    return run->p.kc_scale ? c * run->p.kc_scale[i] : c;
+    return run->par.xsph_eps * run->p.ux[i];
 }
 
 static inline sph_real xsph_z(const struct sph_run *run, size_t i)
 {
-    const sph_real c = run->par.eps * run->p.wx[i];
-    return run->p.kc_scale ? c * run->p.kc_scale[i] : c;
+    return run->par.xsph_eps * run->p.wx[i];
 }
 
 /* position rates; at the stage's velocities, so use them before updating u, w */

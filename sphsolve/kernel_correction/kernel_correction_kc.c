@@ -31,14 +31,18 @@ void kernel_correction_kc(struct sph_run *run)
         s[i] = 0;
     filter_positions_to_lists(run);
     sweep_kc(run);
-    const sph_real adh = run->par.adh;
+    const sph_real adh = run->par.adh, eps = run->par.eps;
     SPH_PARALLEL_FOR
     for (size_t i = 0; i < p->n; i++) {
         if (i < nb) {
             s[i] = R(1.0);
-            continue;
+        } else {
+            const sph_real sum = s[i] + adh * p->m[i] / p->rho[i]; /* the self term */
+            s[i] = sum < R(0.1) ? R(1.0) : R(1.0) / sum;
         }
-        const sph_real sum = s[i] + adh * p->m[i] / p->rho[i]; /* the self term */
-        s[i] = sum < R(0.1) ? R(1.0) : R(1.0) / sum;
+        /* the corrections themselves, eps sum / S in the legacy's order; the
+         * rates take them with the factor 1 (run->par.xsph_eps) */
+        p->ux[i] = eps * p->ux[i] * s[i];
+        p->wx[i] = eps * p->wx[i] * s[i];
     }
 }

@@ -11,7 +11,9 @@
 
 #include "../run.h"
 
-/* sets p->kc_scale = 1 / S of every fluid particle (1 for the boundaries) */
+/* sets p->kc_scale = 1 / S of every fluid particle (1 for the boundaries)
+ * and turns the XSPH sums ux, wx into the corrections eps ux / S (the rates
+ * then take them with run->par.xsph_eps = 1) */
 void kernel_correction_kc(struct sph_run *run);
 
 #endif
