@@ -1,5 +1,5 @@
 /* Moving objects: the boundary particles whose motion is prescribed (the
- * gate; later the wavemaker paddles and the sliding wedge) or computed
+ * gate, the wavemaker paddles, the sliding wedge) or, later, computed
  * (floating bodies). A run holds a list of them; each kind is a row of
  * SPH_OBJECT_KINDS with its own motion function <name>_move, so the
  * integrators move every object with one call (objects_move) and a new
