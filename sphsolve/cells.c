@@ -102,6 +102,10 @@ static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
     run->xmax_container = xmax;
     run->xmin_container = xmin;
     run->zmin_container = zmin;
+    /* x-periodic: the period ends one boundary spacing past the last
+     * boundary particle (the first one's image) */
+    if (SPH_OPT(run, periodic_x))
+        run->xmax_container = xmax + k->vnorm_mass * k->dx0;
     for (size_t i = nb; i < n; i++) {
         if (x[i] > xmax)
             xmax = (sph_real)x[i];
@@ -112,12 +116,24 @@ static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
         if (z[i] < zmin)
             zmin = (sph_real)z[i];
     }
-    /* a margin of h/10 keeps the extreme particles inside the grid */
-    xmax = xmax + R(0.1) * k->h;
+    /* a margin of h/10 keeps the extreme particles inside the grid (the
+     * last column of a periodic grid takes everything beyond it) */
+    if (!SPH_OPT(run, periodic_x))
+        xmax = xmax + R(0.1) * k->h;
     xmin = xmin - R(0.1) * k->h;
     zmax = zmax + R(0.1) * k->h;
     zmin = zmin - R(0.1) * k->h;
     xmin = objects_grid_xmin(run, xmin);
+#if !SPH_LEGACY_EXACT
+    /* x-periodic: the grid starts at the seam, so that the image of the
+     * first column adjoins the last. The legacy keeps its h/10 margin
+     * there too, and its last column then reaches within 1.9h of the
+     * second column's image: it misses the pairs between them that are
+     * 1.9h to 2h apart (legacy-exact does as it does). Particles are
+     * binned only after check_limits has wrapped them into the period. */
+    if (SPH_OPT(run, periodic_x))
+        xmin = run->xmin_container;
+#endif
     run->zmax_ini = zmax;
     run->xtrash = R(2.0) * xmax;
     run->ztrash = R(0.0);
@@ -134,6 +150,21 @@ static enum sph_status cells_geometry(struct sph_run *run, struct sph_err *err)
     c->xmin = xmin;
     c->zmin = zmin;
     c->zcontrol = zmin + (sph_real)(c->ncz * 2) * k->h;
+    if (SPH_OPT(run, periodic_x)) {
+        /* whole cells within the period, so that the first and the last
+         * column are neighbours across the seam */
+        const sph_real fp = (run->xmax_container - xmin) * k->one_over_2h;
+        if (fp >= 0 && (int)fp < c->ncx)
+            c->ncx = (int)fp;
+        /* with fewer than three columns a pair would be found both
+         * directly and across the seam */
+        if (c->ncx < 3)
+            return sph_fail(err, SPH_EINPUT,
+                            "%s/INDAT: i_periodicOBs(1) = 1 needs a period of at least three "
+                            "cells of side 2h = %g m; the period is %g m (%d cells)",
+                            run->dir, (double)k->two_h,
+                            (double)(run->xmax_container - run->xmin_container), c->ncx);
+    }
     c->nct = c->ncx * c->ncz;
     c->ncz_ini = c->ncz;
     c->nct_ini = c->nct;

@@ -54,6 +54,7 @@ void interaction_forces(struct sph_run *run)
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
+    ctx.batch.given_dr = 0;
 #define FORCE_RUN(NAME, name)                                                                     \
     force_views_##name(run);                                                                      \
     force_sweep_##name(run, &ctx);

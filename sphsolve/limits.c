@@ -1,10 +1,11 @@
 /* check_limits (SOLVER_SPEC.md §7): a fluid particle that leaves the
  * container is removed from the computation (flag 0) and parked at
- * (xtrash, ztrash); the grid has no top and follows the highest fluid
+ * (xtrash, ztrash), or, x-periodic, put back at the other end; the grid has no top and follows the highest fluid
  * particle upward, and shrinks back to its initial height. */
 #include <limits.h>
 
 #include "cells.h"
+#include "periodic.h"
 
 /* a fluid particle still in the computation, outside the container */
 static inline int particle_left(const struct sph_run *run, size_t i)
@@ -35,6 +36,12 @@ int limits_check(struct sph_run *run)
     long ncases = 0;
     for (size_t i = (size_t)k->nb; left && i < p->n; i++) {
         if (particle_left(run, i)) {
+            /* x-periodic: a particle that crossed an end (and not the
+             * floor) enters again at the other */
+            if (SPH_OPT(run, periodic_x) && p->z[i] > run->zmin_container) {
+                p->x[i] = periodic_wrap_x(run, p->x[i]);
+                continue;
+            }
             if (!run->quiet)
                 fprintf(run->log,
                         "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",
@@ -51,6 +58,14 @@ int limits_check(struct sph_run *run)
         }
     }
     run->removed += ncases;
+    /* moving boundaries cross the seam too (and count for the grid's
+     * height, as in the legacy) */
+    if (SPH_OPT(run, periodic_x))
+        for (size_t i = (size_t)k->nbf; i < (size_t)k->nb; i++) {
+            if (p->z[i] > zmax)
+                zmax = (sph_real)p->z[i];
+            p->x[i] = periodic_wrap_x(run, p->x[i]);
+        }
     sph_real differ = zmax - c->zcontrol;
     if (differ > 0) {
         /* a particle flung far up (a blow-up) must not overflow the count */

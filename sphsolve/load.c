@@ -81,11 +81,15 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
     if (d->i_algorithm == INTEGRATOR_VERLET && d->ndt_VerletPerform < 1)
         return bad_int(x, "ndt_VerletPerform", "a period >= 1 step between Verlet's Euler steps",
                        d->ndt_VerletPerform, err);
-    static const char *const per[3] = {"i_periodicOBs(1)", "i_periodicOBs(2)", "i_periodicOBs(3)"};
-    for (int a = 0; a < 3; a++)
-        if (d->i_periodicOBs[a] != 0)
-            return bad_int(x, per[a], "0 (periodic boundaries are not implemented yet)",
-                           d->i_periodicOBs[a], err);
+    if (d->i_periodicOBs[0] != 0 && d->i_periodicOBs[0] != 1)
+        return bad_int(x, "i_periodicOBs(1)", "0 or 1 (periodic in x)", d->i_periodicOBs[0], err);
+    if (d->i_periodicOBs[1] != 0)
+        return bad_int(x, "i_periodicOBs(2)", "0 (a 2D case has no y direction)",
+                       d->i_periodicOBs[1], err);
+    if (d->i_periodicOBs[2] != 0)
+        return bad_int(x, "i_periodicOBs(3)",
+                       "0 (periodicity in z is not implemented, as in the legacy solver)",
+                       d->i_periodicOBs[2], err);
     if (d->i_vort != 0 && d->i_vort != 1)
         return bad_int(x, "i_vort", "0 or 1 (write VORT files)", d->i_vort, err);
     if (d->i_restartRun < 0 || d->i_restartRun > 3)

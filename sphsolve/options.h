@@ -57,8 +57,8 @@ struct sph_options {
                    "): a value this solver does not implement");
 SPH_SOLVER_AXES(SPH_OPTION_ASSERT)
 #undef SPH_OPTION_ASSERT
-#if SPH_PERIODIC_X || SPH_PERIODIC_Y || SPH_PERIODIC_Z
-#error "sph_options.h: periodic boundaries are not implemented"
+#if SPH_PERIODIC_Y || SPH_PERIODIC_Z
+#error "sph_options.h: periodicity in y or z is not implemented (x only)"
 #endif
 #define SPH_SPECIALISED 1
 /* the header's values as a constant object: reads of it fold away */

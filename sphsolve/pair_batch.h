@@ -34,6 +34,9 @@
 
 struct pair_batch {
     int n;
+    /* 1 while the batch holds pairs seen across the x-periodic seam: their
+     * separations (drx, drz) come from the search, not from the positions */
+    int given_dr;
     /* slack: the search stores whole vectors (pair_search.h) */
     _Alignas(64) int i[SPH_BATCH_CAP + 8];
     _Alignas(64) int j[SPH_BATCH_CAP + 8];

@@ -55,6 +55,10 @@ void report_start(struct sph_run *run, const char *dir)
         fprintf(o, ", density correction every %d steps", op->dbc_period);
     for (size_t i = 0; i < run->objects.n; i++)
         fprintf(o, "; %s", objects_kind_words((enum sph_object_kind)run->objects.v[i].kind));
+    if (op->periodic_x)
+        fprintf(o, "; periodic in x, period %.9g m (x from %.9g to %.9g m)",
+                (double)(run->xmax_container - run->xmin_container), (double)run->xmin_container,
+                (double)run->xmax_container);
     fputc('\n', o);
     fprintf(o, "  time       dt = %.6g s (%s), tmax = %.6g s, output every %.6g s%s\n",
             (double)run->dt, k->variable_dt ? "variable" : "fixed", (double)k->tmax,

@@ -42,6 +42,7 @@
  * sweep order whether its neighbour is local or a ghost, and no physics
  * term can tell the difference. */
 
+#include "periodic.h"
 #include "run.h"
 
 #ifndef SWEEP_I_BEGIN
@@ -141,6 +142,104 @@
     } while (0)
 #endif
 
+/* x-periodicity (SOLVER_SPEC.md §9.7): the cells of the first and the last
+ * column are neighbours across the seam. Origin cell a (kind k1) against
+ * cell bc, with the kinds of an ordinary neighbour pair, where a lies in
+ * the last column (east = 1) or the first (east = 0): a separation longer
+ * than 4h is taken to the image across the seam (periodic.h). That holds
+ * for a's ordinary neighbours too: a particle stays in the list of the
+ * side where the last refresh found it while it moves (the filters run on
+ * the step's final positions), so the pair may lie across the seam;
+ * only_fired keeps just those pairs (the ordinary ones are the strips').
+ * In the batched form these pairs fill batches of their own, which carry
+ * their separations, so no pair body needs to know about the seam. */
+static void SWEEP_CAT(SWEEP_NAME, _wrap)(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int a,
+                                         int bc, int east, int only_fired)
+{
+    const struct sph_cells *c = &run->cells;
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    const sph_real fourh2 = run->par.fourh2;
+    (void)ctx;
+    if (c->start[k1][a + 1] == c->start[k1][a])
+        return;
+#ifdef SWEEP_BATCH
+    struct pair_batch *b = SWEEP_BATCH_OF(ctx);
+    if (b->n > 0 && !b->given_dr)
+        SWEEP_BATCH(run, ctx, b);
+    b->given_dr = 1;
+#endif
+    for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : SWEEP_FIRST_KIND; k2 <= KIND_FLUID; k2++) {
+        const int *la = c->list[k1] + c->start[k1][a], *lb = c->list[k2] + c->start[k2][bc];
+        const int na = c->start[k1][a + 1] - c->start[k1][a];
+        const int nb = c->start[k2][bc + 1] - c->start[k2][bc];
+        for (int ii = 0; ii < na && nb > 0; ii++) {
+            const int i = la[ii];
+            const sph_pos xi = x[i], zi = z[i];
+            SWEEP_I_BEGIN(run, ctx, i);
+            for (int jj = 0; jj < nb; jj++) {
+                const int j = lb[jj];
+                const sph_pos d0 = xi - x[j];
+                const sph_pos drx = periodic_drx(run, d0, xi, x[j], east);
+                const sph_pos drz = zi - z[j];
+                const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+                if (!(rr2 < fourh2 && rr2 > R(1.e-18)) || (only_fired && drx == d0))
+                    continue;
+#ifdef SWEEP_BATCH
+                if (b->n == SPH_BATCH_CAP)
+                    SWEEP_BATCH(run, ctx, b);
+                b->i[b->n] = i;
+                b->j[b->n] = j;
+                b->drx[b->n] = drx;
+                b->drz[b->n] = drz;
+                b->n++;
+#else
+                SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);
+#endif
+            }
+            SWEEP_I_END(run, ctx, i);
+        }
+    }
+#ifdef SWEEP_BATCH
+    SWEEP_DRAIN(run, ctx);
+    b->given_dr = 0;
+#endif
+}
+
+/* The seam's pairs of the kind-k1 origin cells: the last column with the
+ * first (East, and North-East: the first column one row up), then the
+ * first column with the last one row up (North-West); from row lz only
+ * (lz >= 0: a row writes only into itself and the row above) or, with
+ * lz < 0, from every row in the legacy's order (all East and North-East
+ * pairs, then all North-West pairs). */
+static void SWEEP_CAT(SWEEP_NAME, _seam)(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int lz)
+{
+    const int ncx = run->cells.ncx, ncz = run->cells.ncz;
+    const int z0 = lz < 0 ? 0 : lz, z1 = lz < 0 ? ncz : lz + 1;
+    for (int r = z0; r < z1; r++) {
+        const int a = ncx - 1 + r * ncx;
+        SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, a, a + 1 - ncx, 1, 0);
+        if (r + 1 < ncz)
+            SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, a, a + 1, 1, 0);
+    }
+    for (int r = z0; r < z1 && r + 1 < ncz; r++)
+        SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, r * ncx, r * ncx + 2 * ncx - 1, 0, 0);
+#ifdef SWEEP_STRIPS
+    /* the strips' ordinary neighbours of the two columns, across the seam */
+    if (lz >= 0) {
+        const int last = ncx - 1 + lz * ncx, first = lz * ncx, up = lz + 1 < ncz;
+        if (up) {
+            SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, last, last + ncx, 1, 1);
+            SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, last, last + ncx - 1, 1, 1);
+        }
+        SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, first, first + 1, 0, 1);
+        if (up) {
+            SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, first, first + ncx, 0, 1);
+            SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, first, first + ncx + 1, 0, 1);
+        }
+    }
+#endif
+}
+
 #ifndef SWEEP_STRIPS
 /* origin cell a against neighbour b: the other kinds, boundary lists first */
 #define SWEEP_NEIGHBOUR(a, b, k1)                                                                 \
@@ -164,6 +263,20 @@ static void SWEEP_ROW(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int lz)
         const int j1 = lx + lz * ncx;
         if (st[j1 + 1] == st[j1])
             continue;
+        if (SPH_OPT(run, periodic_x) && (lx == 0 || lx + 1 == ncx)) {
+            /* the same neighbours, each pair maybe across the seam */
+            const int east = lx + 1 == ncx;
+            if (lx + 1 < ncx)
+                SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, j1, j1 + 1, east, 0);
+            if (lz + 1 < ncz) {
+                SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, j1, j1 + ncx, east, 0);
+                if (lx > 0)
+                    SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, j1, j1 + ncx - 1, east, 0);
+                if (lx + 1 < ncx)
+                    SWEEP_CAT(SWEEP_NAME, _wrap)(run, ctx, k1, j1, j1 + ncx + 1, east, 0);
+            }
+            continue;
+        }
         if (lx + 1 < ncx)
             SWEEP_NEIGHBOUR(j1, j1 + 1, k1); /* East */
         if (lz + 1 < ncz) {
@@ -276,6 +389,9 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
             }
         }
     }
+    if (SPH_OPT(run, periodic_x))
+        for (int k1 = SWEEP_FIRST_KIND; k1 <= KIND_FLUID; k1++)
+            SWEEP_CAT(SWEEP_NAME, _seam)(run, ctx, k1, lz);
 }
 #endif
 
@@ -289,6 +405,8 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
             SWEEP_ROW(run, ctx, k1, lz);
         for (int j1 = 0; j1 < nct; j1++)
             SWEEP_SELF(run, ctx, k1, j1);
+        if (SPH_OPT(run, periodic_x))
+            SWEEP_CAT(SWEEP_NAME, _seam)(run, ctx, k1, -1);
     }
     SWEEP_DRAIN(run, ctx);
 #else
@@ -332,6 +450,10 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
                 SWEEP_SELF(run, tctx, k1, j1);
             SWEEP_DRAIN(run, tctx);
 #pragma omp barrier
+            if (SPH_OPT(run, periodic_x)) {
+#pragma omp single
+                SWEEP_CAT(SWEEP_NAME, _seam)(run, tctx, k1, -1);
+            }
         }
 #endif
 #ifndef SWEEP_CTX_DEFAULT

@@ -330,6 +330,16 @@ sph_test(still_tank_repulsive LABEL agreement
 sph_test(standing_wave LABEL agreement
          COMMAND bash ${SCRIPTS}/standing_wave.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/hydrostatic_tank.txt)
+# an x-periodic channel keeps a uniform flow uniform; no particle is lost,
+# each leaves at one end and enters at the other
+sph_test(periodic_channel LABEL agreement
+         COMMAND bash ${SCRIPTS}/periodic_channel.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_channel.txt)
+# an x-periodic dam break whose water crosses the seam: the same files on 1
+# and 2 threads (the seam's pairs join the rows' sweeps)
+sph_test(threads_periodic LABEL agreement
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_dam_break.txt 0.45 1 2)
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>

@@ -47,7 +47,7 @@ static void FILTER_CAT(FILTER_SWEEP, _batch)(struct sph_run *run, struct filter_
     (void)ctx;
     const int n = b->n;
     const sph_pos *x = run->p.x, *z = run->p.z;
-    for (int q = 0; q < n; q++) {
+    for (int q = 0; q < n && !b->given_dr; q++) {
         b->drx[q] = x[b->i[q]] - x[b->j[q]];
         b->drz[q] = z[b->i[q]] - z[b->j[q]];
     }
@@ -64,7 +64,7 @@ static void FILTER_CAT(FILTER_SWEEP, _batch)(struct sph_run *run, struct filter_
 }
 
 #define SWEEP_CTX_TYPE struct filter_ctx
-#define SWEEP_CTX_INIT(run, c) ((c)->batch.n = 0)
+#define SWEEP_CTX_INIT(run, c) ((c)->batch.n = 0, (c)->batch.given_dr = 0)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((void)0)
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
 #define SWEEP_FLUID_ONLY
@@ -78,6 +78,7 @@ static void FILTER_SWEEP(struct sph_run *run)
 {
     struct filter_ctx ctx;
     ctx.batch.n = 0;
+    ctx.batch.given_dr = 0;
     FILTER_CAT(FILTER_SWEEP, _sweep)(run, &ctx);
 }
 

@@ -289,13 +289,15 @@ static void FORCE_FN(apply)(struct sph_run *run, const struct pair_batch *b)
 /* runs and empties a batch */
 static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct pair_batch *b)
 {
-    if (!FORCE_GATHERING_SEARCH) {
+    if (!FORCE_GATHERING_SEARCH || b->given_dr) {
         const sph_pos *x = run->p.x, *z = run->p.z;
         PAIR_WHEN_DECLARE(run);
         for (int q = 0; q < b->n; q++) {
             const int i = b->i[q], j = b->j[q];
-            b->drx[q] = x[i] - x[j];
-            b->drz[q] = z[i] - z[j];
+            if (!b->given_dr) {
+                b->drx[q] = x[i] - x[j];
+                b->drz[q] = z[i] - z[j];
+            }
             PAIR_GATHER(FORCE_INPUTS, &run->p, i, j, &b->in[0][q], SPH_BATCH_LD);
         }
     }
@@ -310,7 +312,7 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #define SWEEP_NAME FORCE_FN(sweep)
 #define SWEEP_BATCH FORCE_FN(batch)
 #define SWEEP_CTX_TYPE struct force_ctx
-#define SWEEP_CTX_INIT(run, c) ((c)->visc_dt = 0, (c)->batch.n = 0)
+#define SWEEP_CTX_INIT(run, c) ((c)->visc_dt = 0, (c)->batch.n = 0, (c)->batch.given_dr = 0)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((ctx)->visc_dt = r_max((c)->visc_dt, (ctx)->visc_dt))
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
 #if FORCE_GATHERING_SEARCH
