@@ -6,6 +6,7 @@
 
 #include "cells.h"
 #include "periodic.h"
+#include "report.h"
 
 /* a fluid particle still in the computation, outside the container */
 static inline int particle_left(const struct sph_run *run, size_t i)
@@ -42,11 +43,9 @@ int limits_check(struct sph_run *run)
                 p->x[i] = periodic_wrap_x(run, p->x[i]);
                 continue;
             }
-            if (!run->quiet)
-                fprintf(run->log,
-                        "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",
-                        (size_t)p->id[i] + 1, (double)run->time, (double)p->x[i],
-                        (double)p->z[i]);
+            report_event(run, "  particle %zu left the domain at t = %.9g s: x = %.9g, z = %.9g\n",
+                         (size_t)p->id[i] + 1, (double)run->time, (double)p->x[i],
+                         (double)p->z[i]);
             p->flag[i] = 0;
             ncases++;
             p->x[i] = run->xtrash;

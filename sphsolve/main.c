@@ -180,11 +180,19 @@ int main(int argc, char **argv)
         run_free(&run);
         return 0;
     }
+    st = report_log_open(&run, dir, &err);
+    if (st) {
+        fprintf(stderr, "sphsolve: %s\n", err.msg);
+        run_free(&run);
+        if (lock >= 0)
+            close(lock);
+        return st;
+    }
     st = simulation_run(&run, &err);
     /* PART.h5 keeps the snapshots written, whatever ended the run */
     struct sph_err err2 = {{0}};
     enum sph_status st2 = output_h5_close(&run, &err2);
-    report_summary(&run, dir, st != SPH_OK);
+    report_summary(&run, dir, st != SPH_OK, st ? err.msg : st2 ? err2.msg : NULL);
     if (st)
         fprintf(stderr, "sphsolve: %s\n", err.msg);
     if (st2) {

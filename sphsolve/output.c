@@ -158,6 +158,10 @@ enum sph_status output_open(struct sph_run *run, int append_dt, struct sph_err *
     /* ENERGY starts afresh, also on a restart (as the legacy does) */
     if (!st)
         st = append_text(run, "ENERGY", &sb, 1, err);
+    /* the legacy writes the moving bodies' history there: empty while
+     * there are no floating bodies, as in its demos */
+    if (!st)
+        st = write_whole(run, "MovingBodyHistory.out", &sb, err);
     sb_free(&sb);
     return st;
 }

@@ -1,10 +1,14 @@
 #include "report.h"
 
+#include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "fileio.h"
 #include "objects/objects.h"
 #include "options_table.h"
 #include "parallel.h"
@@ -17,18 +21,19 @@ static double wall_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-void report_start(struct sph_run *run, const char *dir)
+static void clear_bar(struct sph_run *run)
 {
-    struct sph_report *r = &run->report;
-    r->t0 = r->last = wall_now();
-    r->first_step = r->last_step = run->itime;
-    r->last_time = (double)run->time;
-    r->tty = !run->quiet && isatty(fileno(run->log));
-    if (run->quiet)
-        return;
+    if (run->report.bar_shown) {
+        fputs("\r\033[K", run->log);
+        run->report.bar_shown = 0;
+    }
+}
+
+/* the resolved options, grid and build: on stdout and at the head of sph.out */
+static void start_text(const struct sph_run *run, const char *dir, FILE *o, int verbose)
+{
     const struct sph_params *k = &run->par;
     const struct sph_indat *d = &run->indat;
-    FILE *o = run->log;
     fprintf(o, "sphsolve %s (%s): %s\n", SPH_VERSION_STRING, SPH_GIT_REVISION, dir);
     fprintf(o, "  particles  np = %d: %d fixed boundary, %d moving boundary, %d fluid\n", k->np,
             k->nbf, k->nb - k->nbf, k->np - k->nb);
@@ -70,7 +75,12 @@ void report_start(struct sph_run *run, const char *dir)
             sph_threads());
     fprintf(o, "  output     %s%sDT, ENERGY, RESTART, EPART\n",
             run->out_legacy ? "PART_nnnn, " : "", run->out_hdf5 ? "PART.h5 + PART.xmf, " : "");
-    if (run->verbose) {
+    fprintf(o, "  grid       %d x %d cells of side %.6g m from (%.9g, %.9g) m; container x from "
+               "%.9g to %.9g m, z above %.9g m\n",
+            run->cells.ncx, run->cells.ncz, (double)(R(1.0) / k->one_over_2h),
+            (double)run->cells.xmin, (double)run->cells.zmin, (double)run->xmin_container,
+            (double)run->xmax_container, (double)run->zmin_container);
+    if (verbose) {
         fprintf(o, "  INDAT:\n");
         for (int i = 0; i < IO_INDAT_NFIELDS; i++) {
             const struct io_field *f = &io_indat_fields[i];
@@ -79,6 +89,55 @@ void report_start(struct sph_run *run, const char *dir)
         }
     }
     fflush(o);
+}
+
+void report_start(struct sph_run *run, const char *dir)
+{
+    struct sph_report *r = &run->report;
+    r->t0 = r->last = wall_now();
+    r->first_step = r->last_step = run->itime;
+    r->last_time = (double)run->time;
+    r->tty = !run->quiet && isatty(fileno(run->log));
+    if (!run->quiet)
+        start_text(run, dir, run->log, run->verbose);
+}
+
+enum sph_status report_log_open(struct sph_run *run, const char *dir, struct sph_err *err)
+{
+    char *path = sph_path_join(dir, REPORT_LOG_FILE);
+    if (!path)
+        return sph_fail(err, SPH_EFAIL, "out of memory");
+    /* a resumed run adds to the log of the run it continues */
+    FILE *f = fopen(path, run->resumed ? "a" : "w");
+    if (!f) {
+        enum sph_status st = sph_fail(err, SPH_EFAIL, "%s: cannot write: %s", path, strerror(errno));
+        free(path);
+        return st;
+    }
+    free(path);
+    run->report.file = f;
+    if (run->resumed)
+        fprintf(f, "\nresumed at step %ld, t = %.9g s, after PART_%04d\n", run->itime,
+                (double)run->time, run->ngrab);
+    start_text(run, dir, f, 1);
+    return SPH_OK;
+}
+
+void report_event(struct sph_run *run, const char *fmt, ...)
+{
+    va_list ap;
+    if (!run->quiet) {
+        clear_bar(run);
+        va_start(ap, fmt);
+        vfprintf(run->log, fmt, ap);
+        va_end(ap);
+    }
+    if (run->report.file) {
+        va_start(ap, fmt);
+        vfprintf(run->report.file, fmt, ap);
+        va_end(ap);
+        fflush(run->report.file);
+    }
 }
 
 static void bar(struct sph_run *run, double now)
@@ -118,40 +177,35 @@ void report_step(struct sph_run *run)
         bar(run, now);
 }
 
-static void clear_bar(struct sph_run *run)
+static void output_line(const struct sph_run *run, const char *what, double wall, FILE *o)
 {
-    if (run->report.bar_shown) {
-        fputs("\r\033[K", run->log);
-        run->report.bar_shown = 0;
+    fprintf(o, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what, (double)run->time,
+            run->itime, (double)run->dt, wall);
+    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
+        double frac = (double)run->time / (double)run->par.tmax;
+        if (frac > 0 && frac < 1)
+            fprintf(o, "  ETA %.0f s", wall * (1 - frac) / frac);
     }
+    fputc('\n', o);
+    fflush(o);
 }
 
 void report_output(struct sph_run *run, const char *what)
 {
     struct sph_report *r = &run->report;
+    double wall = wall_now() - r->t0;
+    if (r->file)
+        output_line(run, what, wall, r->file);
     if (run->quiet || (r->tty && !run->verbose))
         return;
     clear_bar(run);
-    double wall = wall_now() - r->t0;
-    fprintf(run->log, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what,
-            (double)run->time, run->itime, (double)run->dt, wall);
-    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
-        double frac = (double)run->time / (double)run->par.tmax;
-        if (frac > 0 && frac < 1)
-            fprintf(run->log, "  ETA %.0f s", wall * (1 - frac) / frac);
-    }
-    fputc('\n', run->log);
-    fflush(run->log);
+    output_line(run, what, wall, run->log);
 }
 
-void report_summary(struct sph_run *run, const char *dir, int failed)
+static void summary_text(const struct sph_run *run, const char *dir, int failed, double wall,
+                         FILE *o, int verbose)
 {
-    clear_bar(run);
-    if (run->quiet)
-        return;
-    const double wall = wall_now() - run->report.t0;
     const long steps = run->itime - run->report.first_step;
-    FILE *o = run->log;
     if (!failed)
         fprintf(o, "done: %ld steps to t = %.9g s in %.1f s (%.3g particle-steps/s); %ld "
                    "particle(s) left the domain; %d PART outputs, %zu files written in %s\n",
@@ -161,8 +215,25 @@ void report_summary(struct sph_run *run, const char *dir, int failed)
     else
         fprintf(o, "stopped: after %ld steps at t = %.9g s, %.1f s; %zu files written in %s\n",
                 steps, (double)run->time, wall, run->nwritten, dir);
-    if (run->verbose)
+    if (verbose)
         for (size_t i = 0; i < run->nwritten; i++)
             fprintf(o, "  %s\n", run->written[i]);
     fflush(o);
+}
+
+void report_summary(struct sph_run *run, const char *dir, int failed, const char *why)
+{
+    clear_bar(run);
+    const double wall = wall_now() - run->report.t0;
+    if (!run->quiet)
+        summary_text(run, dir, failed, wall, run->log, run->verbose);
+    FILE *f = run->report.file;
+    if (f) {
+        if (why)
+            fprintf(f, "error: %s\n", why);
+        summary_text(run, dir, failed, wall, f, 0);
+        if (fclose(f) != 0 && !run->quiet)
+            fprintf(stderr, "sphsolve: %s/%s: write error\n", dir, REPORT_LOG_FILE);
+        run->report.file = NULL;
+    }
 }

@@ -192,6 +192,7 @@ struct sph_report {
     long first_step, last_step;
     double last_time;  /* simulated time at the last bar */
     int tty, bar_shown;
+    FILE *file; /* the run's log, sph.out (report.h) */
 };
 
 struct sph_run {

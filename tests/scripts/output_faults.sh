@@ -72,7 +72,7 @@ if [ "${1:-}" = --disk ]; then
     "$sphsolve" -q "$disk/run" 2> "$work/err"
     rc=$?
     [ $rc -eq 1 ] || { echo "FAIL: read-only: exit $rc, want 1"; fail=1; }
-    grep -q "$disk/run/DT: cannot open: Read-only file system" "$work/err" ||
+    grep -q "$disk/run/sph.out: cannot write: Read-only file system" "$work/err" ||
         { echo "FAIL: read-only: $(cat "$work/err")"; fail=1; }
     umount "$disk"
     exit $fail
@@ -132,7 +132,7 @@ as_user=()
 rc=$?
 chmod 755 "$work/run"
 [ $rc -eq 1 ] || { echo "FAIL: unwritable directory: exit $rc, want 1"; fail=1; }
-grep -q "$work/run/DT: cannot open: Permission denied" "$work/err" ||
+grep -q "$work/run/sph.out: cannot write: Permission denied" "$work/err" ||
     { echo "FAIL: unwritable directory: $(cat "$work/err")"; fail=1; }
 [ "$(ls "$work/run" | wc -l)" -eq "$(ls "$work/gen" | wc -l)" ] ||
     { echo "FAIL: unwritable directory: files appeared"; fail=1; }

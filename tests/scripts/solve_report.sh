@@ -3,7 +3,10 @@
 # terminal: the resolved options, one line per output and the summary;
 # --quiet: nothing; --verbose: every INDAT value and the files written; on a
 # terminal (script(1) gives it one): a progress bar with steps/s and ETA,
-# no per-output lines.
+# no per-output lines. The log sph.out in the case directory holds the
+# options with every INDAT value, a line per output and the summary,
+# --quiet or not; a resumed run adds to it. MovingBodyHistory.out is there,
+# empty (no floating bodies), as the legacy leaves it.
 set -u
 sphgen=$1 sphsolve=$2 input=$3
 work=$(mktemp -d)
@@ -32,6 +35,28 @@ grep -q $'\r' "$work/plain" && { echo "FAIL: carriage returns (a progress bar) i
 fresh
 "$sphsolve" -q -t 1 "$work/run" > "$work/quiet" 2>&1 || { echo "FAIL: --quiet run"; fail=1; }
 [ -s "$work/quiet" ] && { echo "FAIL: --quiet printed: $(head -3 "$work/quiet")"; fail=1; }
+log=$work/run/sph.out
+[ -f "$log" ] || { echo "FAIL: no sph.out"; fail=1; touch "$log"; }
+has "$log" '^  particles  np = 5123: ' "sph.out: options"
+has "$log" '^  grid       [0-9]+ x [0-9]+ cells of side ' "sph.out: grid"
+has "$log" '^    i_kernel +5 ' "sph.out: INDAT values"
+has "$log" '^PART_0001  +t = ' "sph.out: a line per output"
+has "$log" '^PART_0003  +t = ' "sph.out: a line per output"
+has "$log" '^done: [0-9]+ steps to t = 0.070[0-9]* s' "sph.out: summary"
+[ -f "$work/run/MovingBodyHistory.out" ] && [ ! -s "$work/run/MovingBodyHistory.out" ] ||
+    { echo "FAIL: MovingBodyHistory.out missing or not empty"; fail=1; }
+# a run killed inside the write of PART_0003 (the test hook pauses it
+# there), resumed after PART_0002, adds to the log
+rm -rf "$work/res" && cp -r "$work/clean" "$work/res"
+SPH_TEST_PAUSE_WRITE=PART_0003 "$sphsolve" -q -t 1 "$work/res" & pid=$!
+k=0
+while [ ! -e "$work/res/PART_0003.paused" ] && [ $k -lt 600 ]; do sleep 0.1; k=$((k + 1)); done
+kill -9 $pid; wait $pid 2> /dev/null
+rm -f "$work/res/PART_0003.paused"
+"$sphsolve" -q -t 1 --resume "$work/res" || { echo "FAIL: resumed run"; fail=1; }
+has "$work/res/sph.out" '^resumed at step [0-9]+, t = 0.0[0-9]* s, after PART_0002$' "sph.out: resumed"
+[ "$(grep -c '^sphsolve ' "$work/res/sph.out")" -eq 2 ] || { echo "FAIL: sph.out: the resumed run's head is not appended"; fail=1; }
+has "$work/res/sph.out" '^PART_0003  +t = ' "sph.out: resumed run's output line"
 
 fresh
 "$sphsolve" -v -t 1 "$work/run" > "$work/verbose" 2>&1 || { echo "FAIL: --verbose run"; fail=1; }
@@ -50,5 +75,5 @@ has "$work/tty" 'steps/s' "terminal: steps/s"
 has "$work/tty" 'ETA +[0-9]+ s' "terminal: ETA"
 has "$work/tty" 'done: [0-9]+ steps' "terminal: summary"
 grep -qE '^PART_0001  +t = ' "$work/tty" && { echo "FAIL: terminal: per-output lines beside the bar"; fail=1; }
-[ $fail -eq 0 ] && echo "ok: options, progress lines, summary, --quiet, --verbose, terminal bar"
+[ $fail -eq 0 ] && echo "ok: options, progress lines, summary, --quiet, --verbose, terminal bar, sph.out"
 exit $fail

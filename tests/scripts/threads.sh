@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # threads.sh SPHGEN SPHSOLVE CASEFILE TMAX THREADS...: one run per THREADS
 # entry (its thread count), each to TMAX; every file the first run wrote
-# (PART_nnnn, EPART, DT, ENERGY, RESTART, RESUME.bin, ...) is byte-identical
+# (PART_nnnn, EPART, DT, ENERGY, RESTART, RESUME.bin, ...; not the log
+# sph.out, with its wall-clock times) is byte-identical
 # in every other run. "1 2": the thread count changes nothing; "2 2 2 ...":
 # repeated parallel runs give the same files.
 set -u
@@ -24,6 +25,7 @@ n=$(ls "$work/r1" | grep -c '^PART_')
 for ((j = 2; j <= k; j++)); do
     for f in "$work"/r1/*; do
         name=$(basename "$f")
+        [ "$name" = sph.out ] && continue # the log: wall-clock times
         cmp -s "$f" "$work/r$j/$name" || { echo "FAIL: $name of run $j differs from run 1 (threads: $*)"; fail=1; }
     done
 done
