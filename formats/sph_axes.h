@@ -38,7 +38,7 @@
 #define SPH_KERNEL_CORRECTION_LIST(X, a)                                                          \
     X(a, NONE, none, 0, "none", YES)                                                              \
     X(a, KC, kc, 1, "KC (corrected kernel)", YES)                                                  \
-    X(a, KGC, kgc, 2, "KGC (corrected kernel gradient)", NO)
+    X(a, KGC, kgc, 2, "KGC (corrected kernel gradient)", YES)
 
 #define SPH_VISCOSITY_LIST(X, a)                                                                  \
     X(a, ARTIFICIAL, artificial, 1, "artificial (Monaghan)", YES)                                 \

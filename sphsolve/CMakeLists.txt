@@ -25,6 +25,7 @@ set(SPH_SOLVER_SOURCES
     filter/filter_mls.c
     vorticity/vorticity.c
     kernel_correction/kernel_correction_kc.c
+    kernel_correction/kernel_correction_kgc.c
     integrator/stages.c
     integrator/predictor_corrector.c
     integrator/symplectic.c

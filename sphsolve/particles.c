@@ -13,8 +13,11 @@
 #define BEEMAN_FIELDS(X) X(du_o) X(dw_o) X(drho_o) X(du_m1) X(dw_m1) X(drho_m1)
 #define VORTICITY_FIELDS(X) X(curl_a) X(curl_b)
 #define KC_FIELDS(X) X(kc_scale)
+#define KGC_FIELDS(X)                                                                             \
+    X(kgc_m11) X(kgc_m12) X(kgc_m21) X(kgc_m22) X(kgc_l11) X(kgc_l12) X(kgc_l21) X(kgc_l22)
 #define OPTIONAL_FIELDS(X)                                                                        \
-    SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)
+    SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
+    KGC_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -65,6 +68,9 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KC) {
         KC_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC) {
+        KGC_FIELDS(ALLOC)
     }
 #undef ALLOC
     if (bad)

@@ -73,6 +73,12 @@ struct sph_particles {
      * over the fluid (self included), the XSPH correction's normalisation,
      * which then turns ux, wx into eps ux / S (kernel_correction_kc.c) */
     sph_real *kc_scale;
+    /* only with the KGC kernel-gradient correction (NULL otherwise): the
+     * matrix M = -sum_j V_j grad W_ij (x) r_ij of every particle and the
+     * L = M^-1 the force sweep applies to grad W on each side of a pair,
+     * formed before every force sweep (kernel_correction_kgc.c) */
+    sph_real *kgc_m11, *kgc_m12, *kgc_m21, *kgc_m22;
+    sph_real *kgc_l11, *kgc_l12, *kgc_l21, *kgc_l22;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is

@@ -340,6 +340,11 @@ sph_test(periodic_channel LABEL agreement
 sph_test(threads_periodic LABEL agreement
          COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_dam_break.txt 0.45 1 2)
+# Case1 with the KGC kernel-gradient correction: the same files on 1 and 2
+# threads (its matrix sweep takes the boundary pairs too)
+sph_test(threads_kgc LABEL agreement
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_kgc.txt 0.1 1 2)
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>

@@ -39,7 +39,7 @@ int main(void)
     const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
     PAIR_WHEN_DECLARE(&run);
     PAIR_GATHER(PAIR_DYNAMIC_INPUTS, p, 0, 1, in, 1);
-    const struct pair_geom g = {drx, drz, rr2, wab, frx, frz};
+    const struct pair_geom g = {drx, drz, rr2, wab, frx, frz, frx, frz};
     struct pair_io io = {in, ti, tj, 1};
     const sph_real vdt = pair_dynamic_terms(&run.par, tensile, VISCOSITY_ARTIFICIAL, &g, &io);
     CHECK(vdt > 0);
@@ -93,7 +93,7 @@ int main(void)
      * -temp |v_ij|^2 / 2 = 1.12010e-3 joins the pressure work
      * p_v (grad W . v_ij)/2 = 2 x (-4.57e-3)/2 = -4.57e-3 in de_i/dt. */
     run.par.viscos_val = R(0.5);
-    const struct pair_geom gl = {drx, drz, rr2, wab, frx, frz};
+    const struct pair_geom gl = {drx, drz, rr2, wab, frx, frz, frx, frz};
     struct pair_io iol = {in, ti, tj, 1};
     (void)pair_dynamic_terms(&run.par, tensile, VISCOSITY_LAMINAR, &gl, &iol);
     struct pair_acc li = {0}, lj = {0};

@@ -8,7 +8,8 @@
  * FILTER_SWEEP (the name prefix); this defines FILTER_SWEEP(run). The
  * kernel is chosen per batch (pair/pair_kernel.h). With FILTER_WITH_GRAD
  * defined the pair body also gets grad W:
- * FILTER_PAIR(run, i, j, drx, drz, wab, frx, frz). */
+ * FILTER_PAIR(run, i, j, drx, drz, wab, frx, frz). With FILTER_ALL_PAIRS
+ * the strips find the boundary-fluid pairs too (the body wants them). */
 #include "../pair/pair_kernel.h"
 #include "../pair_batch.h"
 
@@ -67,7 +68,9 @@ static void FILTER_CAT(FILTER_SWEEP, _batch)(struct sph_run *run, struct filter_
 #define SWEEP_CTX_INIT(run, c) ((c)->batch.n = 0, (c)->batch.given_dr = 0)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((void)0)
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
+#ifndef FILTER_ALL_PAIRS
 #define SWEEP_FLUID_ONLY
+#endif
 #define SWEEP_NAME FILTER_CAT(FILTER_SWEEP, _sweep)
 #define SWEEP_BATCH FILTER_CAT(FILTER_SWEEP, _batch)
 #include "../sweep.h"

@@ -16,7 +16,7 @@ SPH_PAIR_FN void gradients_term(const struct pair_geom *g, struct pair_io *c)
     PAIR_TI(c, DUDZ) = dux * zj;
     PAIR_TI(c, DWDX) = duz * xj;
     PAIR_TI(c, DWDZ) = duz * zj;
-    const sph_real xi = PAIR_IN(c, VI) * g->frx, zi = PAIR_IN(c, VI) * g->frz;
+    const sph_real xi = PAIR_IN(c, VI) * g->frxj, zi = PAIR_IN(c, VI) * g->frzj;
     PAIR_TJ(c, DUDX) = dux * xi;
     PAIR_TJ(c, DUDZ) = dux * zi;
     PAIR_TJ(c, DWDX) = duz * xi;

@@ -4,6 +4,7 @@
 #include "../eos/eos.h"
 #include "../interaction.h"
 #include "../kernel_correction/kernel_correction_kc.h"
+#include "../kernel_correction/kernel_correction_kgc.h"
 #include "../parallel.h"
 #include "../timestep.h"
 #include "../viscosity/sps_stress.h"
@@ -16,6 +17,8 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     enum sph_status st = cells_refresh(run, err);
     if (st)
         return st;
+    if (run->p.kgc_l11)
+        kernel_correction_kgc(run);
     interaction_forces(run);
     if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
         sps_stresses(run);

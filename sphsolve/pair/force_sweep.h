@@ -23,6 +23,7 @@
 #include "../parallel.h"
 #include "../pair_search.h"
 #include "../kernel/kernel.h"
+#include "../kernel_correction/kernel_correction_kgc.h"
 #include "pair_terms.h"
 
 #define FORCE_CAT2(a, b) a##b
@@ -183,28 +184,38 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
 #endif
 
 /* The terms pass (pass 1b): the kernel and the body's terms of every pair,
- * vectorised, in one loop (intermediates stay in registers); KFN, TENSILE
- * and VISCOSITY are constants in each copy, one per (kernel, viscosity,
- * tensile), chosen per batch. Keeps grad W in the batch for FORCE_WALLS.
- * Returns the running maximum of v.r/(r^2 + eta^2). */
+ * vectorised, in one loop (intermediates stay in registers); KFN, TENSILE,
+ * VISCOSITY and KGC are constants in each copy, one per (kernel, viscosity,
+ * tensile, kernel-gradient correction), chosen per batch. With KGC each
+ * side's gradient is its L times grad W (kernel_correction_kgc.h). Keeps
+ * the fluid particle's grad W in the batch for FORCE_WALLS. Returns the
+ * running maximum of v.r/(r^2 + eta^2). */
 #ifdef FORCE_WALLS
 #define FORCE_KEEP_GRAD 1
 #else
 #define FORCE_KEEP_GRAD 0
 #endif
-#define FORCE_TERMS_PASS(KFN, TENSILE, VISCOSITY)                                                 \
+#define FORCE_TERMS_PASS(KFN, TENSILE, VISCOSITY, KGC)                                            \
     do {                                                                                          \
         _Pragma("omp simd reduction(max : vdt)") for (int q = 0; q < n; q++)                      \
         {                                                                                         \
             const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
             const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
-            sph_real w, fx, fz;                                                                   \
+            sph_real w, fx, fz, fxi, fzi, fxj, fzj;                                               \
             KFN(k, rr2, drx, drz, &w, &fx, &fz);                                                  \
-            if (FORCE_KEEP_GRAD) {                                                                \
-                b->frx[q] = fx;                                                                   \
-                b->frz[q] = fz;                                                                   \
+            if (KGC) {                                                                            \
+                kgc_apply(&run->p, b->i[q], fx, fz, &fxi, &fzi);                                  \
+                kgc_apply(&run->p, b->j[q], fx, fz, &fxj, &fzj);                                  \
+            } else {                                                                              \
+                fxi = fxj = fx;                                                                   \
+                fzi = fzj = fz;                                                                   \
             }                                                                                     \
-            const struct pair_geom g = {drx, drz, rr2, w, fx, fz};                                \
+            if (FORCE_KEEP_GRAD) {                                                                \
+                const int jb_ = b->j[q] < k->nb;                                                  \
+                b->frx[q] = jb_ ? fxi : fxj;                                                      \
+                b->frz[q] = jb_ ? fzi : fzj;                                                      \
+            }                                                                                     \
+            const struct pair_geom g = {drx, drz, rr2, w, fxi, fzi, fxj, fzj};                    \
             struct pair_io io = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};         \
             vdt = r_max(FORCE_TERMS(k, TENSILE, VISCOSITY, &g, &io), vdt);                        \
         }                                                                                         \
@@ -214,10 +225,16 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
  * (passed through the list) */
 #define FORCE_VISC_CASE_YES(kname, VNAME, value)                                                  \
     case value:                                                                                   \
-        if (k->tensile)                                                                           \
-            FORCE_TERMS_PASS(kernel_##kname, 1, VISCOSITY_##VNAME);                               \
-        else                                                                                      \
-            FORCE_TERMS_PASS(kernel_##kname, 0, VISCOSITY_##VNAME);                               \
+        if (kgc) {                                                                                \
+            if (k->tensile)                                                                       \
+                FORCE_TERMS_PASS(kernel_##kname, 1, VISCOSITY_##VNAME, 1);                        \
+            else                                                                                  \
+                FORCE_TERMS_PASS(kernel_##kname, 0, VISCOSITY_##VNAME, 1);                        \
+        } else if (k->tensile) {                                                                  \
+            FORCE_TERMS_PASS(kernel_##kname, 1, VISCOSITY_##VNAME, 0);                            \
+        } else {                                                                                  \
+            FORCE_TERMS_PASS(kernel_##kname, 0, VISCOSITY_##VNAME, 0);                            \
+        }                                                                                         \
         break;
 #define FORCE_VISC_CASE_NO(kname, VNAME, value)
 #define FORCE_VISC_CASE(kname, VNAME, vname, value, text, SOLVER)                                 \
@@ -229,6 +246,7 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
     {                                                                                             \
         const struct sph_params *k = &run->par;                                                   \
         const int n = b->n;                                                                       \
+        const int kgc = SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC;                 \
         switch (SPH_OPT(run, viscosity)) {                                                        \
             SPH_VISCOSITY_LIST(FORCE_VISC_CASE, kname)                                            \
         }                                                                                         \

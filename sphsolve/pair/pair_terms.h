@@ -205,10 +205,14 @@ SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stri
 #undef PAIR_ADD_J
 }
 
-/* A pair's geometry: separation r_ij = r_i - r_j, r^2, W and grad_i W. */
+/* A pair's geometry: separation r_ij = r_i - r_j, r^2, W and grad_i W as
+ * each side sees it: (frx, frz) on i's side, (frxj, frzj) on j's. They are
+ * the same vector unless a kernel-gradient correction (KGC) gives each
+ * particle its own (kernel_correction/kernel_correction_kgc.h); i's terms
+ * use i's, j's terms j's. */
 struct pair_geom {
     sph_pos drx, drz;
-    sph_real rr2, wab, frx, frz;
+    sph_real rr2, wab, frx, frz, frxj, frzj;
 };
 
 /* A pair's inputs (in[IN_* x stride]) and the terms it writes for i and j

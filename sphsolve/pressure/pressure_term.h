@@ -24,8 +24,8 @@ SPH_PAIR_FN sph_real pressure_term(const struct sph_params *k, int tensile,
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
     PAIR_TI(c, AX_P) = mj * p_v * g->frx;
     PAIR_TI(c, AZ_P) = mj * p_v * g->frz;
-    PAIR_TJ(c, AX_P) = mi * p_v * g->frx;
-    PAIR_TJ(c, AZ_P) = mi * p_v * g->frz;
+    PAIR_TJ(c, AX_P) = mi * p_v * g->frxj;
+    PAIR_TJ(c, AZ_P) = mi * p_v * g->frzj;
     return p_v;
 }
 

@@ -12,14 +12,13 @@ SPH_PAIR_FN void rates_term(const struct pair_geom *g, struct pair_io *c, sph_re
 {
     const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
-    const sph_real vgrad = g->frx * dux + g->frz * duz;
-    const sph_real term1 = R(0.5) * p_v * vgrad;
-    PAIR_TI(c, TE) = mj * (term1 + visc.i);
-    PAIR_TJ(c, TE) = mi * (term1 + visc.j);
+    const sph_real term1i = R(0.5) * p_v * (g->frx * dux + g->frz * duz);
+    const sph_real term1j = R(0.5) * p_v * (g->frxj * dux + g->frzj * duz);
+    PAIR_TI(c, TE) = mj * (term1i + visc.i);
+    PAIR_TJ(c, TE) = mi * (term1j + visc.j);
 
-    const sph_real dot2 = dux * g->frx + duz * g->frz;
-    PAIR_TI(c, RHO) = mj * dot2;
-    PAIR_TJ(c, RHO) = mi * dot2;
+    PAIR_TI(c, RHO) = mj * (dux * g->frx + duz * g->frz);
+    PAIR_TJ(c, RHO) = mi * (dux * g->frxj + duz * g->frzj);
 
     const sph_real one_over_rhobar = R(2.0) / PAIR_IN(c, RHO_SUM);
     const sph_real sj = mj * g->wab * one_over_rhobar;

@@ -18,15 +18,18 @@ SPH_PAIR_FN struct pair_work viscosity_laminar_term(const struct sph_params *k,
     /* ((2 nu)(1/rhobar)) ((r . grad W)/(r^2 + eta^2)), in the legacy's
      * order; r . grad W and its quotient in position precision, as the
      * legacy's mixed expression */
-    const sph_pos rgrad = g->drx * g->frx + g->drz * g->frz;
-    const sph_real temp =
-        (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgrad / (g->rr2 + k->eta2)));
-    PAIR_TI(c, AX_V) = -(mj * temp * dux);
-    PAIR_TI(c, AZ_V) = -(mj * temp * duz);
-    PAIR_TJ(c, AX_V) = -(mi * temp * dux);
-    PAIR_TJ(c, AZ_V) = -(mi * temp * duz);
-    const sph_real work = -(R(0.5) * temp * (dux * dux + duz * duz));
-    return (struct pair_work){work, work};
+    const sph_pos rgi = g->drx * g->frx + g->drz * g->frz;
+    const sph_pos rgj = g->drx * g->frxj + g->drz * g->frzj;
+    const sph_real ti =
+        (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgi / (g->rr2 + k->eta2)));
+    const sph_real tj =
+        (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgj / (g->rr2 + k->eta2)));
+    PAIR_TI(c, AX_V) = -(mj * ti * dux);
+    PAIR_TI(c, AZ_V) = -(mj * ti * duz);
+    PAIR_TJ(c, AX_V) = -(mi * tj * dux);
+    PAIR_TJ(c, AZ_V) = -(mi * tj * duz);
+    const sph_real v2 = dux * dux + duz * duz;
+    return (struct pair_work){-(R(0.5) * ti * v2), -(R(0.5) * tj * v2)};
 }
 
 #endif

@@ -17,17 +17,18 @@ SPH_PAIR_FN struct pair_work viscosity_laminar_sps_term(const struct sph_params 
 {
     const sph_real txx = PAIR_IN(c, TXX_SUM), txz = PAIR_IN(c, TXZ_SUM);
     const sph_real tzz = PAIR_IN(c, TZZ_SUM);
-    const sph_real sx = txx * g->frx + txz * g->frz;
-    const sph_real sz = txz * g->frx + tzz * g->frz;
+    const sph_real sxi = txx * g->frx + txz * g->frz, szi = txz * g->frx + tzz * g->frz;
+    const sph_real sxj = txx * g->frxj + txz * g->frzj, szj = txz * g->frxj + tzz * g->frzj;
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
     /* negated: i's accumulation subtracts (pair_terms.h) */
-    PAIR_TI(c, AX_S) = -(mj * sx);
-    PAIR_TI(c, AZ_S) = -(mj * sz);
-    PAIR_TJ(c, AX_S) = -(mi * sx);
-    PAIR_TJ(c, AZ_S) = -(mi * sz);
+    PAIR_TI(c, AX_S) = -(mj * sxi);
+    PAIR_TI(c, AZ_S) = -(mj * szi);
+    PAIR_TJ(c, AX_S) = -(mi * sxj);
+    PAIR_TJ(c, AZ_S) = -(mi * szj);
     const struct pair_work lam = viscosity_laminar_term(k, g, c);
-    const sph_real stress = R(0.5) * (PAIR_IN(c, DUX) * sx + PAIR_IN(c, DUZ) * sz);
-    return (struct pair_work){lam.i - stress, lam.j - stress};
+    const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
+    return (struct pair_work){lam.i - R(0.5) * (dux * sxi + duz * szi),
+                              lam.j - R(0.5) * (dux * sxj + duz * szj)};
 }
 
 #endif

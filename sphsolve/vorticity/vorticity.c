@@ -1,5 +1,6 @@
 #include "vorticity.h"
 
+#include "../kernel_correction/kernel_correction_kgc.h"
 #include "../parallel.h"
 
 static inline void vorticity_pair(struct sph_run *run, int i, int j, sph_pos drx, sph_pos drz,
@@ -14,10 +15,16 @@ static inline void vorticity_pair(struct sph_run *run, int i, int j, sph_pos drx
         return;
     const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
     const sph_real mj_rhoi = p->m[j] / p->rho[i], mi_rhoj = p->m[i] / p->rho[j];
-    p->curl_a[i] = p->curl_a[i] + duz * frx * mj_rhoi;
-    p->curl_b[i] = p->curl_b[i] + dux * frz * mj_rhoi;
-    p->curl_a[j] = p->curl_a[j] + duz * frx * mi_rhoj;
-    p->curl_b[j] = p->curl_b[j] + dux * frz * mi_rhoj;
+    /* each side's grad W, as the force sweep has it (KGC corrects it) */
+    sph_real fxi = frx, fzi = frz, fxj = frx, fzj = frz;
+    if (p->kgc_l11) {
+        kgc_apply(p, i, frx, frz, &fxi, &fzi);
+        kgc_apply(p, j, frx, frz, &fxj, &fzj);
+    }
+    p->curl_a[i] = p->curl_a[i] + duz * fxi * mj_rhoi;
+    p->curl_b[i] = p->curl_b[i] + dux * fzi * mj_rhoi;
+    p->curl_a[j] = p->curl_a[j] + duz * fxj * mi_rhoj;
+    p->curl_b[j] = p->curl_b[j] + dux * fzj * mi_rhoj;
 }
 
 #define FILTER_WITH_GRAD

@@ -22,7 +22,7 @@ np_mismatch)     set_line INDAT 26 "        5200"; regex="/IPART:5124: expected 
 nan_ipart)       set_line IPART 900 "  0.45000000E-01         NaN  0.00000000E+00  0.00000000E+00  0.10096416E+04  0.19472967E+05  0.45433873E+00"
                  regex="/IPART:900: z: expected a finite real number, got 'NaN'" ;;
 word_indat)      set_line INDAT 25 "   h"; regex="/INDAT:25: h: expected a real number, got 'h'" ;;
-kernel_correction) set_line INDAT 40 "           2"; regex="/INDAT:40: i_kernelcorrection: expected 0 \(none\) or 1 \(KC \(corrected kernel\)\), got '2' \(KGC \(corrected kernel gradient\) kernel correction: not implemented yet\)" ;;
+kernel_correction) set_line INDAT 40 "           3"; regex="/INDAT:40: i_kernelcorrection: expected 0 \(none\), 1 \(KC \(corrected kernel\)\) or 2 \(KGC \(corrected kernel gradient\)\), got '3'" ;;
 no_normals)      set_line INDAT 5 "           1"; regex="repulsive boundaries \(iBC = 1\) need NORMALS.init.*/NORMALS.init" ;;
 verlet_period)   set_line INDAT 2 "           2"; set_line INDAT 45 "           0"
                  regex="/INDAT:45: ndt_VerletPerform: expected a period >= 1 step between Verlet's Euler steps, got '0'" ;;
