@@ -32,15 +32,19 @@
  * It is included once per pair body (the force sweep of each boundary
  * treatment: pair/force_sweep.h; the filters: filter/filter_batch.h).
  *
- * Ghosts (the plan for x-periodicity and for MPI halos): the sweep sees
- * particles and cells, not where a particle comes from. Ghost copies (a
- * periodic image, another rank's particle within 2h of the border) will be
- * stored after the local particles and binned into cells beyond the
- * domain's edge like any other; the accumulation (pass 2) adds a ghost's
- * terms to the particle it stands for, through an owner index that is the
- * identity for local particles, so a local particle receives its terms in
- * sweep order whether its neighbour is local or a ghost, and no physics
- * term can tell the difference. */
+ * x-periodicity needs no copies: the first and the last column are
+ * neighbours across the seam, and the pairs found there carry the
+ * separation to the neighbour's image in their batch (the _wrap and _seam
+ * functions below), so the pair bodies see a separation like any other.
+ *
+ * Ghosts (the plan for MPI halos): the sweep sees particles and cells, not
+ * where a particle comes from. Copies of another rank's particles within
+ * 2h of the border will be stored after the local particles and binned
+ * into cells beyond the domain's edge like any other; the accumulation
+ * (pass 2) adds a ghost's terms to the particle it stands for, through an
+ * owner index that is the identity for local particles, so a local
+ * particle receives its terms in sweep order whether its neighbour is local
+ * or a ghost, and no physics term can tell the difference. */
 
 #include "periodic.h"
 #include "run.h"

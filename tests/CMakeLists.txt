@@ -364,9 +364,13 @@ foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolv
            COMMAND bash ${SCRIPTS}/resume_kill.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:${solver}>
                    $<TARGET_FILE:sphcompare> ${SPH_CASES}/${case}/${case}.txt ${tmax})
 endforeach()
+# an x-periodic run, whose water crosses the seam
+sph_test(resume_kill_periodic LABEL reliability
+         COMMAND bash ${SCRIPTS}/resume_kill.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_dam_break.txt 0.45)
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
-set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4 PROPERTIES LABELS
-                     "reliability;long")
+set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4
+                     resume_kill_periodic PROPERTIES LABELS "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
