@@ -15,8 +15,9 @@
  * pass forms W and grad W, the body's pass writes the terms (TERM_*), and
  * the accumulation adds the terms to both particles' sums in the order of
  * PAIR_TERM_LIST. A term writes only its own slots, so terms compose
- * without knowing each other, and none knows whether a neighbour is a
- * ghost copy (a periodic image, later a halo particle of another rank). */
+ * without knowing each other, and none knows whether a neighbour lies
+ * across the x-periodic seam (its separation comes to the image already)
+ * or, later, is a ghost copy of another rank's particle. */
 #ifndef SPH_PAIR_TERMS_H
 #define SPH_PAIR_TERMS_H
 
