@@ -1,7 +1,8 @@
 /* check_limits (SOLVER_SPEC.md §7): a fluid particle that leaves the
  * container is removed from the computation (flag 0) and parked at
- * (xtrash, ztrash), or, x-periodic, put back at the other end; the grid has no top and follows the highest fluid
- * particle upward, and shrinks back to its initial height. */
+ * (xtrash, ztrash), or, x-periodic, put back at the other end; the grid
+ * has no top and follows the highest fluid particle upward, and shrinks
+ * back to its initial height. */
 #include <limits.h>
 
 #include "cells.h"
