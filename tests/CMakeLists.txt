@@ -345,6 +345,10 @@ sph_test(threads_periodic LABEL agreement
 sph_test(threads_kgc LABEL agreement
          COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_kgc.txt 0.1 1 2)
+# the sanitizer pass leaves these out (long): the wave is 3 minutes under
+# ASan on the paths of the hydrostatic tank; the seam's and KGC's code runs
+# there in periodic_channel, test_neighbours and test_kernel_correction
+set_tests_properties(standing_wave threads_periodic threads_kgc PROPERTIES LABELS "agreement;long")
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
