@@ -50,6 +50,14 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
     if (!count)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
     c->sort_count = count;
+    int *order = realloc(c->row_order, cap * sizeof *order);
+    if (!order)
+        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+    c->row_order = order;
+    struct sph_row_cost *cost = realloc(c->row_cost, cap * sizeof *cost);
+    if (!cost)
+        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+    c->row_cost = cost;
     c->cap = cap;
     return SPH_OK;
 }
@@ -194,6 +202,14 @@ enum sph_status cells_setup(struct sph_run *run, struct sph_err *err)
         sort_range(run, 0, (size_t)k->nbf);
 #endif
     c->nview = interaction_view_fields(run);
+    c->acc_width = interaction_record_width(run);
+    if (!st && c->acc_width) {
+        free(c->acc);
+        c->acc = aligned_alloc(64, ((n ? n : 1) * (size_t)c->acc_width * sizeof *c->acc + 63) /
+                                       64 * 64);
+        if (!c->acc)
+            st = sph_fail(err, SPH_EFAIL, "out of memory for the force sums of %zu particles", n);
+    }
     if (!st)
         st = ensure_list(c, KIND_BOUNDARY, nb, err);
     if (!st)
@@ -320,6 +336,39 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
     return SPH_OK;
 }
 
+/* costliest first; equal costs by row, so the order is the grid's alone */
+static int row_cmp(const void *a, const void *b)
+{
+    const struct sph_row_cost *x = a, *y = b;
+    if (x->cost != y->cost)
+        return x->cost < y->cost ? 1 : -1;
+    return (x->row > y->row) - (x->row < y->row);
+}
+
+void cells_row_order(struct sph_cells *c)
+{
+    const int ncx = c->ncx, ncz = c->ncz;
+    const int *sf = c->start[KIND_FLUID], *sb = c->start[KIND_BOUNDARY];
+    struct sph_row_cost *rc = c->row_cost;
+    int n = 0;
+    for (int parity = 0; parity < 2; parity++) {
+        const int first = n;
+        for (int r = parity; r < ncz; r += 2) {
+            /* a row's pairs: its fluid particles with the fluid and
+             * boundary particles of this row and the next; its boundary
+             * particles with the fluid ones */
+            const int r1 = r + 1 < ncz ? r + 2 : r + 1;
+            const long nf = sf[(r + 1) * ncx] - sf[r * ncx];
+            const long nb = sb[(r + 1) * ncx] - sb[r * ncx];
+            const long f2 = sf[r1 * ncx] - sf[r * ncx], b2 = sb[r1 * ncx] - sb[r * ncx];
+            rc[n++] = (struct sph_row_cost){nf * (f2 + b2) + nb * f2, r};
+        }
+        qsort(rc + first, (size_t)(n - first), sizeof *rc, row_cmp);
+    }
+    for (int q = 0; q < n; q++)
+        c->row_order[q] = rc[q].row;
+}
+
 void cells_free(struct sph_cells *c)
 {
     for (int k = 0; k < 2; k++) {
@@ -332,6 +381,9 @@ void cells_free(struct sph_cells *c)
     }
     free(c->cell_of);
     free(c->sort_count);
+    free(c->row_order);
+    free(c->acc);
+    free(c->row_cost);
     free(c->sort_order);
     memset(c, 0, sizeof *c);
 }

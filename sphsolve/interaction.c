@@ -39,6 +39,16 @@ void interaction_forces(struct sph_run *run)
     const size_t n = p->n;
     /* every particle: with repulsive boundaries the boundary particles'
      * sums are not used, but their pairs' vectorised terms read them */
+#if SPH_PAIR_RECORDS
+    const int width = run->cells.acc_width;
+    double *acc = run->cells.acc;
+    SPH_PARALLEL_FOR
+    for (size_t i = 0; i < n; i++) {
+        p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
+        for (int a = 0; a < width; a++)
+            acc[i * (size_t)width + (size_t)a] = 0;
+    }
+#else
     SPH_PARALLEL_FOR
     for (size_t i = 0; i < n; i++) {
         p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
@@ -51,6 +61,7 @@ void interaction_forces(struct sph_run *run)
         for (size_t i = 0; i < n; i++)
             p->dudx[i] = p->dudz[i] = p->dwdx[i] = p->dwdz[i] = 0;
     }
+#endif
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
@@ -63,6 +74,25 @@ void interaction_forces(struct sph_run *run)
     }
 #undef FORCE_RUN
     run->visc_dt = ctx.visc_dt;
+#if SPH_PAIR_RECORDS
+    /* the records' sums into the particle arrays */
+    struct pair_lanes l;
+    pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
+    SPH_PARALLEL_FOR
+    for (size_t i = 0; i < n; i++)
+        for (int a = 0; a < l.n; a++)
+            l.field[a][i] = acc[i * (size_t)width + (size_t)a];
+#endif
+}
+
+int interaction_record_width(const struct sph_run *run)
+{
+#if SPH_PAIR_RECORDS
+    return pair_record_width(pair_term_groups(SPH_OPT(run, viscosity)));
+#else
+    (void)run;
+    return 0;
+#endif
 }
 
 int interaction_view_fields(const struct sph_run *run)

@@ -11,5 +11,8 @@ void interaction_forces(struct sph_run *run);
 /* how many of the fields VIEW_* the force sweep keeps in list order
  * (sph_cells.view): 0 where its search does not gather */
 int interaction_view_fields(const struct sph_run *run);
+/* doubles per particle of the force sums' records (sph_cells.acc): 0
+ * where the sweep adds into the particle arrays directly */
+int interaction_record_width(const struct sph_run *run);
 
 #endif

@@ -121,6 +121,13 @@ struct sph_cells {
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */
     int *sort_order;          /* and its new order of the slots (one per particle) */
+    int *row_order;           /* the sweep's rows, costliest first per parity (cap) */
+    int acc_width;            /* doubles per particle record of the force sums, 0: none */
+    double *acc;              /* those records (pair/pair_records.h), one per particle */
+    struct sph_row_cost {
+        long cost;
+        int row;
+    } *row_cost;              /* scratch of cells_row_order (cap) */
     size_t list_cap[2];
 };
 

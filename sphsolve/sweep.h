@@ -46,6 +46,7 @@
  * particle receives its terms in sweep order whether its neighbour is local
  * or a ghost, and no physics term can tell the difference. */
 
+#include "cells.h"
 #include "periodic.h"
 #include "run.h"
 
@@ -414,6 +415,9 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
     }
     SWEEP_DRAIN(run, ctx);
 #else
+#ifdef SWEEP_STRIPS
+    cells_row_order(&run->cells);
+#endif
 #pragma omp parallel
     {
 #ifdef SWEEP_CTX_DEFAULT
@@ -431,10 +435,12 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
          * its terms in an order fixed by the grid alone: the same for any
          * number of threads. */
         (void)nct;
+        const int *order = run->cells.row_order;
         for (int parity = 0; parity < 2; parity++) {
+            const int q0 = parity ? (ncz + 1) / 2 : 0, q1 = parity ? ncz : (ncz + 1) / 2;
 #pragma omp for schedule(dynamic, 1) nowait
-            for (int lz = parity; lz < ncz; lz += 2)
-                SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, lz);
+            for (int q = q0; q < q1; q++)
+                SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, order[q]);
             SWEEP_DRAIN(run, tctx);
 #pragma omp barrier
         }

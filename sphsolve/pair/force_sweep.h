@@ -24,6 +24,7 @@
 #include "../pair_search.h"
 #include "../kernel/kernel.h"
 #include "../kernel_correction/kernel_correction_kgc.h"
+#include "pair_records.h"
 #include "pair_terms.h"
 
 #define FORCE_CAT2(a, b) a##b
@@ -267,9 +268,30 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
 
 /* the accumulation (pass 2): pair after pair; particle i's sums stay in
  * registers while its consecutive pairs run. One copy per set of term
- * groups (pair_terms.h), so a run adds only the terms it has. */
+ * groups (pair_terms.h), so a run adds only the terms it has. On AVX-512
+ * (the default build) the same additions as records (pair_records.h). */
+#if SPH_PAIR_RECORDS
 #define FORCE_DEFINE_APPLY(name, GROUPS)                                                          \
-    static void FORCE_FN(apply_##name)(struct sph_run * run, const struct pair_batch *b)          \
+    static void FORCE_FN(apply_##name)(struct sph_run * run, struct pair_batch * b)               \
+    {                                                                                             \
+        struct pair_lanes l;                                                                      \
+        const int hi = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                         \
+        pair_lanes_of(NULL, GROUPS, &l);                                                          \
+        pair_records_pack(&b->ti[0][0], SPH_BATCH_LD, b->n, &l, l.si, hi ? b->hi[0] : NULL);      \
+        pair_records_pack(&b->tj[0][0], SPH_BATCH_LD, b->n, &l, l.sj, hi ? b->hi[1] : NULL);      \
+        pair_records_apply(run->cells.acc, b->i, b->j, b->n, &b->ti[0][0], &b->tj[0][0],          \
+                           SPH_BATCH_LD, &l, b->hi[0], b->hi[1], hi);                             \
+    }
+#else
+#if PAIR_FOLDS
+#define FORCE_ADD_I pair_acc_add_folded_i
+#define FORCE_ADD_J pair_acc_add_folded_j
+#else
+#define FORCE_ADD_I pair_acc_add_i
+#define FORCE_ADD_J pair_acc_add_j
+#endif
+#define FORCE_DEFINE_APPLY(name, GROUPS)                                                          \
+    static void FORCE_FN(apply_##name)(struct sph_run * run, struct pair_batch * b)               \
     {                                                                                             \
         struct sph_particles *p = &run->p;                                                        \
         int cur = b->i[0];                                                                        \
@@ -282,17 +304,20 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
                 cur = i;                                                                          \
                 pair_acc_load(p, cur, &acc, GROUPS);                                              \
             }                                                                                     \
-            pair_acc_add_i(&acc, &b->ti[0][q], SPH_BATCH_LD, GROUPS);                             \
+            FORCE_ADD_I(&acc, &b->ti[0][q], SPH_BATCH_LD, GROUPS);                                \
             pair_acc_load(p, j, &aj, GROUPS);                                                     \
-            pair_acc_add_j(&aj, &b->tj[0][q], SPH_BATCH_LD, GROUPS);                              \
+            FORCE_ADD_J(&aj, &b->tj[0][q], SPH_BATCH_LD, GROUPS);                                 \
             pair_acc_store(p, j, &aj, GROUPS);                                                    \
         }                                                                                         \
         pair_acc_store(p, cur, &acc, GROUPS);                                                     \
     }
+#endif
 PAIR_GROUP_SETS(FORCE_DEFINE_APPLY)
 #undef FORCE_DEFINE_APPLY
+#undef FORCE_ADD_I
+#undef FORCE_ADD_J
 
-static void FORCE_FN(apply)(struct sph_run *run, const struct pair_batch *b)
+static void FORCE_FN(apply)(struct sph_run *run, struct pair_batch *b)
 {
     const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
 #define FORCE_APPLY_CALL(name, GROUPS)                                                            \
@@ -323,6 +348,11 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #ifdef FORCE_WALLS
     FORCE_WALLS(run, b);
 #endif
+    if (PAIR_FOLDS) {
+        const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
+        pair_fold_batch(&b->ti[0][0], SPH_BATCH_LD, b->n, groups);
+        pair_fold_batch(&b->tj[0][0], SPH_BATCH_LD, b->n, groups);
+    }
     FORCE_FN(apply)(run, b);
     b->n = 0;
 }

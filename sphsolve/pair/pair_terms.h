@@ -125,30 +125,43 @@ enum {
     } while (0)
 
 /* The terms a pair adds to each particle's sums, in the order they are
- * added (the legacy's statement order: SOLVER_SPEC.md §4.4; each is its
- * own rounded addition):
- *   X(TERM, accumulator, sign for i, sign for j, group) */
+ * added (the legacy's statement order: SOLVER_SPEC.md §4.4):
+ *   X(TERM, accumulator, sign for i, sign for j, group, into)
+ * Legacy-exact builds add each term on its own (its own rounded addition,
+ * as the legacy). The default build first adds each term to the term
+ * `into` of its accumulator (pair_fold_batch: ((P + S) + V) for the
+ * accelerations), so every accumulator takes one addition per pair and
+ * the in-order pass is one vector addition per particle (pair_records.h).
+ * A term's signs are those of its `into`. */
 #define PAIR_TERM_LIST(X)                                                                         \
-    X(AX_P, ax, -, +, BASE) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */          \
-    X(AZ_P, az, -, +, BASE)                                                                       \
-    X(AX_S, ax, -, +, SPS) /* the sub-particle-scale stress force */                              \
-    X(AZ_S, az, -, +, SPS)                                                                        \
-    X(AX_V, ax, -, +, BASE) /* the viscous acceleration */                                        \
-    X(AZ_V, az, -, +, BASE)                                                                       \
-    X(TE, ate, +, +, BASE)  /* m_other (pressure + viscous work) */                               \
-    X(RHO, ar, +, +, BASE)  /* m_other v_ij . grad W */                                           \
-    X(UX, ux, -, +, BASE)   /* XSPH: (u_i - u_j) m_other W / rhobar */                            \
-    X(WX, wx, -, +, BASE)                                                                         \
-    X(DUDX, dudx, -, -, GRAD) /* (u_i - u_j) V_other dW/dx */                                     \
-    X(DUDZ, dudz, -, -, GRAD)                                                                     \
-    X(DWDX, dwdx, -, -, GRAD)                                                                     \
-    X(DWDZ, dwdz, -, -, GRAD)
+    X(AX_P, ax, -, +, BASE, AX_P) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */    \
+    X(AZ_P, az, -, +, BASE, AZ_P)                                                                 \
+    X(AX_S, ax, -, +, SPS, AX_P) /* the sub-particle-scale stress force */                        \
+    X(AZ_S, az, -, +, SPS, AZ_P)                                                                  \
+    X(AX_V, ax, -, +, BASE, AX_P) /* the viscous acceleration */                                  \
+    X(AZ_V, az, -, +, BASE, AZ_P)                                                                 \
+    X(TE, ate, +, +, BASE, TE)    /* m_other (pressure + viscous work) */                         \
+    X(RHO, ar, +, +, BASE, RHO)   /* m_other v_ij . grad W */                                     \
+    X(UX, ux, -, +, BASE, UX)     /* XSPH: (u_i - u_j) m_other W / rhobar */                      \
+    X(WX, wx, -, +, BASE, WX)                                                                     \
+    X(DUDX, dudx, -, -, GRAD, DUDX) /* (u_i - u_j) V_other dW/dx */                               \
+    X(DUDZ, dudz, -, -, GRAD, DUDZ)                                                               \
+    X(DWDX, dwdx, -, -, GRAD, DWDX)                                                               \
+    X(DWDZ, dwdz, -, -, GRAD, DWDZ)
 enum {
-#define PAIR_TERM_ENUM(name, acc, si, sj, group) TERM_##name,
+#define PAIR_TERM_ENUM(name, acc, si, sj, group, into) TERM_##name,
     PAIR_TERM_LIST(PAIR_TERM_ENUM)
 #undef PAIR_TERM_ENUM
     PAIR_TERMS
 };
+
+/* 1 where the terms of an accumulator are added together before the
+ * in-order pass (the default build), 0 in legacy-exact builds */
+#if SPH_LEGACY_EXACT
+#define PAIR_FOLDS 0
+#else
+#define PAIR_FOLDS 1
+#endif
 
 _Static_assert(PAIR_INPUTS <= SPH_BATCH_INPUTS && PAIR_TERMS <= SPH_BATCH_TERMS,
                "pair_batch.h holds every pair input and term");
@@ -185,11 +198,12 @@ static inline void pair_acc_store(struct sph_particles *p, int i, const struct p
 #undef PAIR_ACC_STORE
 }
 
-/* the terms of one pair added to i's sums (ti) or j's (tj) */
+/* the terms of one pair added to i's sums (ti) or j's (tj), each term on
+ * its own */
 SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride,
                                 unsigned groups)
 {
-#define PAIR_ADD_I(name, acc, si, sj, group)                                                      \
+#define PAIR_ADD_I(name, acc, si, sj, group, into)                                                \
     if (groups & PAIR_GROUP_##group)                                                              \
         a->acc = a->acc si ti[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_I)
@@ -199,11 +213,47 @@ SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stri
 SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stride,
                                 unsigned groups)
 {
-#define PAIR_ADD_J(name, acc, si, sj, group)                                                      \
+#define PAIR_ADD_J(name, acc, si, sj, group, into)                                                \
     if (groups & PAIR_GROUP_##group)                                                              \
         a->acc = a->acc sj tj[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_J)
 #undef PAIR_ADD_J
+}
+
+/* the same after pair_fold_batch: only the terms the others went into */
+SPH_PAIR_FN void pair_acc_add_folded_i(struct pair_acc *a, const sph_real *ti, int stride,
+                                       unsigned groups)
+{
+#define PAIR_ADD_I(name, acc, si, sj, group, into)                                                \
+    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name)                              \
+        a->acc = a->acc si ti[TERM_##name * stride];
+    PAIR_TERM_LIST(PAIR_ADD_I)
+#undef PAIR_ADD_I
+}
+
+SPH_PAIR_FN void pair_acc_add_folded_j(struct pair_acc *a, const sph_real *tj, int stride,
+                                       unsigned groups)
+{
+#define PAIR_ADD_J(name, acc, si, sj, group, into)                                                \
+    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name)                              \
+        a->acc = a->acc sj tj[TERM_##name * stride];
+    PAIR_TERM_LIST(PAIR_ADD_J)
+#undef PAIR_ADD_J
+}
+
+/* The default build's folding of the terms of pairs [0, n) of the term
+ * rows t[TERM_* x ld] (a batch's ti or tj): each term added to its
+ * `into`, in list order */
+static inline void pair_fold_batch(sph_real *t, int ld, int n, unsigned groups)
+{
+#define PAIR_FOLD(name, acc, si, sj, group, into)                                                 \
+    if ((groups & PAIR_GROUP_##group) && TERM_##into != TERM_##name) {                            \
+        sph_real *restrict d_ = t + TERM_##into * ld;                                             \
+        const sph_real *restrict s_ = t + TERM_##name * ld;                                       \
+        _Pragma("omp simd") for (int q = 0; q < n; q++) d_[q] += s_[q];                           \
+    }
+    PAIR_TERM_LIST(PAIR_FOLD)
+#undef PAIR_FOLD
 }
 
 /* A pair's geometry: separation r_ij = r_i - r_j, r^2, W and grad_i W as

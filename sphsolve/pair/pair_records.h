@@ -1,0 +1,170 @@
+/* The default build's in-order pass on AVX-512: each particle's sums as
+ * one record of consecutive lanes instead of one array per sum.
+ *
+ * After pair_fold_batch (pair_terms.h) every accumulator takes one term
+ * per pair. The pass below turns a batch's term rows (one row per term,
+ * pairs along it) into one record per pair and side (the terms along it,
+ * in the lanes of the sums: the transposition of each block of eight
+ * pairs, written over the block itself), with i's sign applied. The
+ * in-order pass then adds a pair's record to each particle's record with
+ * one vector addition. Every lane is the same rounded addition, of the
+ * same terms in the same order, as pair_acc_add_folded_i/_j (x - y is
+ * x + (-y) in IEEE arithmetic, zeros included): the result does not
+ * change, only the number of loads and stores.
+ *
+ * Lanes, in PAIR_TERM_LIST order of the terms the others fold into:
+ * ax, az, ate, ar, ux, wx (the basic scheme: one 8-lane record per
+ * particle), then dudx, dudz, dwdx, dwdz (with the velocity gradients:
+ * 16 lanes, the last two in the second half). The records of all
+ * particles (sph_cells.acc) are zeroed before a sweep and copied back
+ * into the particle arrays after it (interaction.c). */
+#ifndef SPH_PAIR_RECORDS_H
+#define SPH_PAIR_RECORDS_H
+
+#include "../pair_search.h"
+#include "pair_terms.h"
+
+#if SPH_SEARCH_AVX512 && !SPH_LEGACY_EXACT
+#define SPH_PAIR_RECORDS 1
+#else
+#define SPH_PAIR_RECORDS 0
+#endif
+
+#if SPH_PAIR_RECORDS
+/* the width of a particle's record (doubles) */
+static inline int pair_record_width(unsigned groups) { return groups & PAIR_GROUP_GRAD ? 16 : 8; }
+
+/* The lanes of a group set: for each, the term row it takes (lanes past
+ * the terms: other rows, used as storage only), i's and j's sign, and the
+ * particle array of its sum. Returns the number of lanes with a term. */
+struct pair_lanes {
+    int n;
+    int row[16];
+    double si[16], sj[16];
+    sph_real *field[16];
+};
+
+static inline void pair_lanes_of(struct sph_particles *p, unsigned groups, struct pair_lanes *l)
+{
+    int n = 0, used[PAIR_TERMS] = {0};
+#define PAIR_LANE(name, acc, si_, sj_, group, into)                                              \
+    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name) {                            \
+        l->row[n] = TERM_##name;                                                                  \
+        l->si[n] = si_ 1.0;                                                                       \
+        l->sj[n] = sj_ 1.0;                                                                       \
+        l->field[n] = p ? p->acc : NULL;                                                          \
+        used[TERM_##name] = 1;                                                                    \
+        n++;                                                                                      \
+    }
+    PAIR_TERM_LIST(PAIR_LANE)
+#undef PAIR_LANE
+    l->n = n;
+    /* storage rows for the lanes without a term, so that each block of
+     * eight pairs has eight rows (ten with the gradients) to hold its
+     * records */
+    const int rows = groups & PAIR_GROUP_GRAD ? 10 : 8;
+    for (int t = 0, k = n; k < rows && t < PAIR_TERMS; t++)
+        if (!used[t]) {
+            l->row[k] = t;
+            l->si[k] = l->sj[k] = 0;
+            l->field[k] = NULL;
+            k++;
+        }
+}
+
+static inline __m512d pair_row8(const sph_real *row, int q0, int lane, const struct pair_lanes *l,
+                                const double *sign)
+{
+    if (lane >= l->n)
+        return _mm512_setzero_pd();
+    /* the sign as a multiplication by +-1: exact */
+    return _mm512_mul_pd(_mm512_loadu_pd(row + q0), _mm512_set1_pd(sign[lane]));
+}
+
+/* Transposes the term rows t[row x ld] of pairs [0, n) into records, in
+ * place: the record of pair q (lanes 0-7) over row (q mod 8)'s block;
+ * lanes 8 and 9 (where hi is not NULL) into hi[2q], hi[2q + 1]. Reads up
+ * to the next multiple of eight pairs (the rows have that slack:
+ * SPH_BATCH_LD). */
+static inline void pair_records_pack(sph_real *t, int ld, int n, const struct pair_lanes *l,
+                                     const double *sign, sph_real *hi)
+{
+    for (int q0 = 0; q0 < n; q0 += 8) {
+        __m512d r[8];
+        for (int a = 0; a < 8; a++)
+            r[a] = pair_row8(t + (size_t)l->row[a] * ld, q0, a, l, sign);
+        const __m512d t0 = _mm512_unpacklo_pd(r[0], r[1]), t1 = _mm512_unpackhi_pd(r[0], r[1]);
+        const __m512d t2 = _mm512_unpacklo_pd(r[2], r[3]), t3 = _mm512_unpackhi_pd(r[2], r[3]);
+        const __m512d t4 = _mm512_unpacklo_pd(r[4], r[5]), t5 = _mm512_unpackhi_pd(r[4], r[5]);
+        const __m512d t6 = _mm512_unpacklo_pd(r[6], r[7]), t7 = _mm512_unpackhi_pd(r[6], r[7]);
+        const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u1 = _mm512_shuffle_f64x2(t0, t2, 0xDD);
+        const __m512d u2 = _mm512_shuffle_f64x2(t1, t3, 0x88), u3 = _mm512_shuffle_f64x2(t1, t3, 0xDD);
+        const __m512d u4 = _mm512_shuffle_f64x2(t4, t6, 0x88), u5 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
+        const __m512d u6 = _mm512_shuffle_f64x2(t5, t7, 0x88), u7 = _mm512_shuffle_f64x2(t5, t7, 0xDD);
+        /* the record of pair q0 + k goes over row k's block */
+        _mm512_storeu_pd(t + (size_t)l->row[0] * ld + q0, _mm512_shuffle_f64x2(u0, u4, 0x88));
+        _mm512_storeu_pd(t + (size_t)l->row[4] * ld + q0, _mm512_shuffle_f64x2(u0, u4, 0xDD));
+        _mm512_storeu_pd(t + (size_t)l->row[2] * ld + q0, _mm512_shuffle_f64x2(u1, u5, 0x88));
+        _mm512_storeu_pd(t + (size_t)l->row[6] * ld + q0, _mm512_shuffle_f64x2(u1, u5, 0xDD));
+        _mm512_storeu_pd(t + (size_t)l->row[1] * ld + q0, _mm512_shuffle_f64x2(u2, u6, 0x88));
+        _mm512_storeu_pd(t + (size_t)l->row[5] * ld + q0, _mm512_shuffle_f64x2(u2, u6, 0xDD));
+        _mm512_storeu_pd(t + (size_t)l->row[3] * ld + q0, _mm512_shuffle_f64x2(u3, u7, 0x88));
+        _mm512_storeu_pd(t + (size_t)l->row[7] * ld + q0, _mm512_shuffle_f64x2(u3, u7, 0xDD));
+        if (hi) {
+            /* lanes 8 and 9, interleaved pair by pair */
+            const __m512d a = pair_row8(t + (size_t)l->row[8] * ld, q0, 8, l, sign);
+            const __m512d b = pair_row8(t + (size_t)l->row[9] * ld, q0, 9, l, sign);
+            const __m512d lo = _mm512_unpacklo_pd(a, b), hh = _mm512_unpackhi_pd(a, b);
+            const __m512i first = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
+            const __m512i second = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+            _mm512_storeu_pd(hi + 2 * q0, _mm512_permutex2var_pd(lo, first, hh));
+            _mm512_storeu_pd(hi + 2 * q0 + 8, _mm512_permutex2var_pd(lo, second, hh));
+        }
+    }
+}
+
+/* The in-order pass over the records of a packed batch: pair after pair
+ * in the order found, i's record in registers over its consecutive pairs
+ * (as the scalar pass of force_sweep.h). acc: the particles' records,
+ * width doubles each. */
+static inline __attribute__((always_inline)) void
+pair_records_apply(double *acc, const int *bi, const int *bj, int n, const sph_real *ti,
+                   const sph_real *tj, int ld, const struct pair_lanes *l, const sph_real *hii,
+                   const sph_real *hij, const int hi)
+{
+    const size_t width = hi ? 16 : 8;
+    const double *ri[8], *rj[8];
+    for (int k = 0; k < 8; k++) {
+        ri[k] = ti + (size_t)l->row[k] * ld;
+        rj[k] = tj + (size_t)l->row[k] * ld;
+    }
+    int cur = bi[0];
+    __m512d alo = _mm512_loadu_pd(acc + (size_t)cur * width);
+    __m128d ahi = hi ? _mm_loadu_pd(acc + (size_t)cur * width + 8) : _mm_setzero_pd();
+    for (int q = 0; q < n; q++) {
+        const int i = bi[q], j = bj[q];
+        if (i != cur) {
+            _mm512_storeu_pd(acc + (size_t)cur * width, alo);
+            if (hi)
+                _mm_storeu_pd(acc + (size_t)cur * width + 8, ahi);
+            cur = i;
+            alo = _mm512_loadu_pd(acc + (size_t)cur * width);
+            if (hi)
+                ahi = _mm_loadu_pd(acc + (size_t)cur * width + 8);
+        }
+        const int blk = q & ~7;
+        alo = _mm512_add_pd(alo, _mm512_loadu_pd(ri[q & 7] + blk));
+        double *aj = acc + (size_t)j * width;
+        _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), _mm512_loadu_pd(rj[q & 7] + blk)));
+        if (hi) {
+            ahi = _mm_add_pd(ahi, _mm_load_pd(hii + 2 * q));
+            _mm_storeu_pd(aj + 8, _mm_add_pd(_mm_loadu_pd(aj + 8), _mm_load_pd(hij + 2 * q)));
+        }
+    }
+    _mm512_storeu_pd(acc + (size_t)cur * width, alo);
+    if (hi)
+        _mm_storeu_pd(acc + (size_t)cur * width + 8, ahi);
+}
+#endif
+
+#endif
