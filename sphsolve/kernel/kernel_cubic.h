@@ -26,21 +26,20 @@ static inline void kernel_cubic_init(struct sph_params *k, sph_real pi)
 SPH_PAIR_FN void kernel_cubic(const struct sph_params *k, sph_real rr2, sph_pos drx, sph_pos drz,
                                 sph_real *wab, sph_real *frx, sph_real *frz)
 {
-    sph_real rad = r_sqrt(rr2);
-    sph_real qq = rad / k->h;
-    sph_real fac;
-    if (rr2 > k->h2) {
-        sph_real tmq = R(2.0) - qq;
-        sph_real tm2 = tmq * tmq;
-        sph_real tm3 = tm2 * tmq;
-        *wab = k->a24 * tm3;
-        fac = k->c2 * tm2 / rad;
-    } else {
-        sph_real q2 = qq * qq;
-        sph_real q3 = q2 * qq;
-        *wab = k->a2 * (R(1.0) - R(1.5) * q2 + R(0.75) * q3);
-        fac = (k->c1 * qq + k->d1 * q2) / rad;
-    }
+    const sph_real rad = r_sqrt(rr2);
+    const sph_real qq = rad / k->h;
+    /* both pieces, then one division by rad for the one chosen: the same
+     * operations as a branch per piece, without a second division where
+     * the loop is vectorised */
+    const int outer = rr2 > k->h2;
+    const sph_real tmq = R(2.0) - qq;
+    const sph_real tm2 = tmq * tmq;
+    const sph_real tm3 = tm2 * tmq;
+    const sph_real q2 = qq * qq;
+    const sph_real q3 = q2 * qq;
+    *wab = outer ? k->a24 * tm3 : k->a2 * (R(1.0) - R(1.5) * q2 + R(0.75) * q3);
+    const sph_real num = outer ? k->c2 * tm2 : k->c1 * qq + k->d1 * q2;
+    const sph_real fac = num / rad;
     *frx = (sph_real)(fac * drx);
     *frz = (sph_real)(fac * drz);
 }
