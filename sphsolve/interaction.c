@@ -78,10 +78,12 @@ void interaction_forces(struct sph_run *run)
     /* the records' sums into the particle arrays */
     struct pair_lanes l;
     pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
+    /* in blocks of 64 particles, so that no two threads write into one
+     * cache line of an array */
+    const size_t blocks = (n + 63) / 64;
     SPH_PARALLEL_FOR
-    for (size_t i = 0; i < n; i++)
-        for (int a = 0; a < l.n; a++)
-            l.field[a][i] = acc[i * (size_t)width + (size_t)a];
+    for (size_t blk = 0; blk < blocks; blk++)
+        pair_records_unpack(acc, width, blk * 64, blk * 64 + 64 < n ? blk * 64 + 64 : n, &l);
 #endif
 }
 

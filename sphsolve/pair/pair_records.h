@@ -81,6 +81,27 @@ static inline __m512d pair_row8(const sph_real *row, int q0, int lane, const str
     return _mm512_mul_pd(_mm512_loadu_pd(row + q0), _mm512_set1_pd(sign[lane]));
 }
 
+/* r[a][k] -> r[k][a]: the transposition of eight vectors of eight */
+static inline __attribute__((always_inline)) void pair_transpose8(__m512d r[8])
+{
+    const __m512d t0 = _mm512_unpacklo_pd(r[0], r[1]), t1 = _mm512_unpackhi_pd(r[0], r[1]);
+    const __m512d t2 = _mm512_unpacklo_pd(r[2], r[3]), t3 = _mm512_unpackhi_pd(r[2], r[3]);
+    const __m512d t4 = _mm512_unpacklo_pd(r[4], r[5]), t5 = _mm512_unpackhi_pd(r[4], r[5]);
+    const __m512d t6 = _mm512_unpacklo_pd(r[6], r[7]), t7 = _mm512_unpackhi_pd(r[6], r[7]);
+    const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u1 = _mm512_shuffle_f64x2(t0, t2, 0xDD);
+    const __m512d u2 = _mm512_shuffle_f64x2(t1, t3, 0x88), u3 = _mm512_shuffle_f64x2(t1, t3, 0xDD);
+    const __m512d u4 = _mm512_shuffle_f64x2(t4, t6, 0x88), u5 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
+    const __m512d u6 = _mm512_shuffle_f64x2(t5, t7, 0x88), u7 = _mm512_shuffle_f64x2(t5, t7, 0xDD);
+    r[0] = _mm512_shuffle_f64x2(u0, u4, 0x88);
+    r[4] = _mm512_shuffle_f64x2(u0, u4, 0xDD);
+    r[2] = _mm512_shuffle_f64x2(u1, u5, 0x88);
+    r[6] = _mm512_shuffle_f64x2(u1, u5, 0xDD);
+    r[1] = _mm512_shuffle_f64x2(u2, u6, 0x88);
+    r[5] = _mm512_shuffle_f64x2(u2, u6, 0xDD);
+    r[3] = _mm512_shuffle_f64x2(u3, u7, 0x88);
+    r[7] = _mm512_shuffle_f64x2(u3, u7, 0xDD);
+}
+
 /* Transposes the term rows t[row x ld] of pairs [0, n) into records, in
  * place: the record of pair q (lanes 0-7) over row (q mod 8)'s block;
  * lanes 8 and 9 (where hi is not NULL) into hi[2q], hi[2q + 1]. Reads up
@@ -93,23 +114,10 @@ static inline void pair_records_pack(sph_real *t, int ld, int n, const struct pa
         __m512d r[8];
         for (int a = 0; a < 8; a++)
             r[a] = pair_row8(t + (size_t)l->row[a] * ld, q0, a, l, sign);
-        const __m512d t0 = _mm512_unpacklo_pd(r[0], r[1]), t1 = _mm512_unpackhi_pd(r[0], r[1]);
-        const __m512d t2 = _mm512_unpacklo_pd(r[2], r[3]), t3 = _mm512_unpackhi_pd(r[2], r[3]);
-        const __m512d t4 = _mm512_unpacklo_pd(r[4], r[5]), t5 = _mm512_unpackhi_pd(r[4], r[5]);
-        const __m512d t6 = _mm512_unpacklo_pd(r[6], r[7]), t7 = _mm512_unpackhi_pd(r[6], r[7]);
-        const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u1 = _mm512_shuffle_f64x2(t0, t2, 0xDD);
-        const __m512d u2 = _mm512_shuffle_f64x2(t1, t3, 0x88), u3 = _mm512_shuffle_f64x2(t1, t3, 0xDD);
-        const __m512d u4 = _mm512_shuffle_f64x2(t4, t6, 0x88), u5 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
-        const __m512d u6 = _mm512_shuffle_f64x2(t5, t7, 0x88), u7 = _mm512_shuffle_f64x2(t5, t7, 0xDD);
+        pair_transpose8(r);
         /* the record of pair q0 + k goes over row k's block */
-        _mm512_storeu_pd(t + (size_t)l->row[0] * ld + q0, _mm512_shuffle_f64x2(u0, u4, 0x88));
-        _mm512_storeu_pd(t + (size_t)l->row[4] * ld + q0, _mm512_shuffle_f64x2(u0, u4, 0xDD));
-        _mm512_storeu_pd(t + (size_t)l->row[2] * ld + q0, _mm512_shuffle_f64x2(u1, u5, 0x88));
-        _mm512_storeu_pd(t + (size_t)l->row[6] * ld + q0, _mm512_shuffle_f64x2(u1, u5, 0xDD));
-        _mm512_storeu_pd(t + (size_t)l->row[1] * ld + q0, _mm512_shuffle_f64x2(u2, u6, 0x88));
-        _mm512_storeu_pd(t + (size_t)l->row[5] * ld + q0, _mm512_shuffle_f64x2(u2, u6, 0xDD));
-        _mm512_storeu_pd(t + (size_t)l->row[3] * ld + q0, _mm512_shuffle_f64x2(u3, u7, 0x88));
-        _mm512_storeu_pd(t + (size_t)l->row[7] * ld + q0, _mm512_shuffle_f64x2(u3, u7, 0xDD));
+        for (int a = 0; a < 8; a++)
+            _mm512_storeu_pd(t + (size_t)l->row[a] * ld + q0, r[a]);
         if (hi) {
             /* lanes 8 and 9, interleaved pair by pair */
             const __m512d a = pair_row8(t + (size_t)l->row[8] * ld, q0, 8, l, sign);
@@ -121,6 +129,29 @@ static inline void pair_records_pack(sph_real *t, int ld, int n, const struct pa
             _mm512_storeu_pd(hi + 2 * q0 + 8, _mm512_permutex2var_pd(lo, second, hh));
         }
     }
+}
+
+/* The sums of particles [i0, i1) from their records into the particle
+ * arrays (l from pair_lanes_of with the particles): eight particles at a
+ * time by the transposition above */
+static inline void pair_records_unpack(const double *acc, int width, size_t i0, size_t i1,
+                                       const struct pair_lanes *l)
+{
+    size_t i = i0;
+    for (; i + 8 <= i1; i += 8) {
+        __m512d r[8];
+        for (int k = 0; k < 8; k++)
+            r[k] = _mm512_loadu_pd(acc + (i + (size_t)k) * (size_t)width);
+        pair_transpose8(r);
+        for (int a = 0; a < 8 && a < l->n; a++)
+            _mm512_storeu_pd(l->field[a] + i, r[a]);
+        for (int a = 8; a < l->n; a++)
+            for (int k = 0; k < 8; k++)
+                l->field[a][i + (size_t)k] = acc[(i + (size_t)k) * (size_t)width + (size_t)a];
+    }
+    for (; i < i1; i++)
+        for (int a = 0; a < l->n; a++)
+            l->field[a][i] = acc[i * (size_t)width + (size_t)a];
 }
 
 /* The in-order pass over the records of a packed batch: pair after pair
