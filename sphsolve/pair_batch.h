@@ -13,7 +13,9 @@
  *  2. the accumulation into both particles' sums, one pair after the other
  *     in the order the sweep found them.
  * Each sum therefore receives exactly the terms, in exactly the order, of a
- * pair-by-pair sweep: batching changes the speed, not the result. */
+ * pair-by-pair sweep: batching changes the speed, not the result. (The
+ * default build first adds up the parts of each sum a pair contributes:
+ * pair/pair_terms.h, PAIR_FOLDS.) */
 #ifndef SPH_PAIR_BATCH_H
 #define SPH_PAIR_BATCH_H
 
