@@ -36,6 +36,12 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
     const struct sph_params *k = &run->par;
     const struct sph_particles *p = &run->p;
     const int nb = k->nb;
+    /* most batches, away from the walls, have none: a vectorised look first */
+    int any = 0;
+    for (int q = 0; q < b->n; q++)
+        any |= (b->i[q] < nb) | (b->j[q] < nb);
+    if (!any)
+        return;
     for (int q = 0; q < b->n; q++) {
         const int i = b->i[q], j = b->j[q];
         if (i >= nb && j >= nb)
