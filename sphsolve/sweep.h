@@ -387,9 +387,23 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
                      * i every fluid particle; for a fluid i no boundary
                      * particle (they were paired from the boundary side) */
                     const int j0 = k2 == k1 ? ii + 1 : k1 == KIND_BOUNDARY ? st2[a] : st2[a + 1];
-                    SWEEP_SEARCH(i, k2, j0, st2[east + 1]);
-                    if (up)
-                        SWEEP_SEARCH(i, k2, st2[nw], st2[ne + 1]);
+                    const int j1 = st2[east + 1];
+                    const int j2 = up ? st2[nw] : 0, j3 = up ? st2[ne + 1] : 0;
+#ifdef SWEEP_SEARCH_RANGE2
+                    /* both stretches in one search, where the batch has room */
+                    const int len = (j1 - j0) + (j3 - j2);
+                    if (len <= SPH_BATCH_CAP) {
+                        if (len == 0)
+                            continue;
+                        struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);
+                        if (b_->n + len > SPH_BATCH_CAP)
+                            SWEEP_BATCH(run, ctx, b_);
+                        b_->n += SWEEP_SEARCH_RANGE2(run, b_, k2, j0, j1, j2, j3, i, xi_, zi_);
+                        continue;
+                    }
+#endif
+                    SWEEP_SEARCH(i, k2, j0, j1);
+                    SWEEP_SEARCH(i, k2, j2, j3);
                 }
             }
         }

@@ -93,13 +93,15 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
  * inputs of groups a run lacks cost no test in the loop. */
 #define FORCE_DEFINE_SEARCH(name, GROUPS)                                                         \
     static inline int FORCE_FN(search_##name)(const struct sph_run *run, int k2, int j0, int j1,  \
+                                              int j2, int j3,                                     \
                                               int i, sph_pos xi, sph_pos zi, struct pair_batch *b) \
     {                                                                                             \
         PAIR_WHEN_DECLARE_GROUPS(run, GROUPS);                                                    \
-        return FORCE_FN(search_body)(run, k2, j0, j1, i, xi, zi, b, tensile, sps, grad);          \
+        return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, tensile, sps, grad);  \
     }
 static inline __attribute__((always_inline)) int
-FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int i, sph_pos xi,
+FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2, int j3, int i,
+                      sph_pos xi,
                       sph_pos zi, struct pair_batch *b, const int tensile, const int sps,
                       const int grad)
 {
@@ -143,11 +145,14 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int i, 
 #define FORCE_PUT(a, name, view, how, when)                                                       \
     if (when)                                                                                     \
         FORCE_PUT_##how(name);
-    for (int jj = j0; jj < j1; jj += 8) {
+    /* the two stretches [j0, j1) and [j2, j3), one setup */
+    for (int stretch = 0; stretch < 2; stretch++) {
+    const int lo = stretch ? j2 : j0, hi = stretch ? j3 : j1;
+    for (int jj = lo; jj < hi; jj += 8) {
         __mmask8 valid;
         __m512d dx, dz;
         const __mmask8 m =
-            pair_search_test8(cx, cz, jj, j1, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
+            pair_search_test8(cx, cz, jj, hi, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
         if (!m)
             continue;
         const __m256i vj =
@@ -158,6 +163,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int i, 
         PUT(bdz, dz);
         FORCE_INPUTS(FORCE_PUT, _)
         n += __builtin_popcount(m);
+    }
     }
 #undef FORCE_PUT
 #undef FORCE_PUT_SUB
@@ -171,13 +177,13 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int i, 
 PAIR_GROUP_SETS(FORCE_DEFINE_SEARCH)
 #undef FORCE_DEFINE_SEARCH
 
-static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int i,
-                                   sph_pos xi, sph_pos zi, struct pair_batch *b)
+static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int j2,
+                                   int j3, int i, sph_pos xi, sph_pos zi, struct pair_batch *b)
 {
     const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
 #define FORCE_SEARCH_CALL(name, GROUPS)                                                           \
     if (groups == (GROUPS))                                                                       \
-        return FORCE_FN(search_##name)(run, k2, j0, j1, i, xi, zi, b);
+        return FORCE_FN(search_##name)(run, k2, j0, j1, j2, j3, i, xi, zi, b);
     PAIR_GROUP_SETS(FORCE_SEARCH_CALL)
 #undef FORCE_SEARCH_CALL
     return 0;
@@ -365,7 +371,9 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
 #if FORCE_GATHERING_SEARCH
 #define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
-    FORCE_FN(search)(run, k2, j0, j1, i, xi, zi, b)
+    FORCE_FN(search)(run, k2, j0, j1, 0, 0, i, xi, zi, b)
+#define SWEEP_SEARCH_RANGE2(run, b, k2, j0, j1, j2, j3, i, xi, zi)                                \
+    FORCE_FN(search)(run, k2, j0, j1, j2, j3, i, xi, zi, b)
 #endif
 #include "../sweep.h"
 #undef SWEEP_NAME
@@ -375,6 +383,7 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #undef SWEEP_CTX_MERGE
 #undef SWEEP_BATCH_OF
 #undef SWEEP_SEARCH_RANGE
+#undef SWEEP_SEARCH_RANGE2
 
 #undef FORCE_TERMS_PASS
 #undef FORCE_KEEP_GRAD
