@@ -252,7 +252,7 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
                                                        struct pair_batch *b, sph_real vdt)        \
     {                                                                                             \
         const struct sph_params *k = &run->par;                                                   \
-        const int n = b->n;                                                                       \
+        const int n = (b->n + 7) & ~7; /* whole vectors: the batch is padded (batch) */          \
         const int kgc = SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC;                 \
         switch (SPH_OPT(run, viscosity)) {                                                        \
             SPH_VISCOSITY_LIST(FORCE_VISC_CASE, kname)                                            \
@@ -349,6 +349,19 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
             }
             PAIR_GATHER(FORCE_INPUTS, &run->p, i, j, &b->in[0][q], SPH_BATCH_LD);
         }
+    }
+    if (b->n == 0)
+        return;
+    /* pad the batch to whole vectors with copies of its last pair, so
+     * that the terms pass has no scalar remainder: the copies' terms are
+     * never added, and their v.r/(r^2 + eta^2) is the last pair's */
+    for (int q = b->n; q < ((b->n + 7) & ~7); q++) {
+        b->i[q] = b->i[b->n - 1];
+        b->j[q] = b->j[b->n - 1];
+        b->drx[q] = b->drx[b->n - 1];
+        b->drz[q] = b->drz[b->n - 1];
+        for (int f = 0; f < PAIR_INPUTS; f++)
+            b->in[f][q] = b->in[f][b->n - 1];
     }
     ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
 #ifdef FORCE_WALLS
