@@ -77,10 +77,10 @@ static enum sph_status ensure_list(struct sph_cells *c, int kind, size_t n, stru
         return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
     c->cz[kind] = pz;
     for (int f = 0; f < c->nview; f++) {
-        sph_real *v = realloc(c->view[kind][f], (n ? n : 1) * sizeof *v);
+        sph_real *v = realloc(c->view_buf[kind][f], (n ? n : 1) * sizeof *v);
         if (!v)
             return sph_fail(err, SPH_EFAIL, "out of memory for the cell lists");
-        c->view[kind][f] = v;
+        c->view_buf[kind][f] = v;
     }
     c->list_cap[kind] = n;
     return SPH_OK;
@@ -245,6 +245,12 @@ static void build_kind(struct sph_cells *c, const struct sph_particles *p, int k
     for (int cc = c->nct; cc > 0; cc--)
         start[cc] = start[cc - 1];
     start[0] = 0;
+    /* in storage order (the default build sorts the fluid by cell between
+     * steps): the search may then read the particle arrays themselves */
+    int in_order = 1;
+    for (int e = 0; e < start[c->nct]; e++)
+        in_order &= list[e] == (int)i0 + e;
+    c->in_order[kind] = in_order;
     sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
     SPH_PARALLEL_FOR
     for (int e = 0; e < start[c->nct]; e++) {
@@ -377,7 +383,7 @@ void cells_free(struct sph_cells *c)
         free(c->cx[k]);
         free(c->cz[k]);
         for (int f = 0; f < VIEW_FIELDS; f++)
-            free(c->view[k][f]);
+            free(c->view_buf[k][f]);
     }
     free(c->cell_of);
     free(c->sort_count);

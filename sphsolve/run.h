@@ -116,7 +116,11 @@ struct sph_cells {
     int *list[2];             /* 0-based particle indices */
     sph_pos *cx[2], *cz[2];   /* the positions in list order (pair_search.h) */
     int nview;                /* fields of view[][] in use (0 .. VIEW_FIELDS) */
-    sph_real *view[2][VIEW_FIELDS];
+    sph_real *view_buf[2][VIEW_FIELDS]; /* the copies, owned */
+    const sph_real *view[2][VIEW_FIELDS]; /* what the search reads: the copy, or the
+                                           * particle array itself where the list
+                                           * is in storage order (in_order) */
+    int in_order[2];          /* 1 where list[kind][e] is the kind's first slot + e */
     int boundary_nct;         /* the grid size the boundary lists were built for */
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */

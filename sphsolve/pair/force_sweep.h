@@ -48,17 +48,35 @@ static void FORCE_FN(views)(struct sph_run *run)
 {
 #if FORCE_GATHERING_SEARCH
     const struct sph_particles *p = &run->p;
-    const struct sph_cells *c = &run->cells;
+    struct sph_cells *c = &run->cells;
     PAIR_WHEN_DECLARE(run);
     for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
         const int *list = c->list[kind];
-        sph_real *const *v = c->view[kind];
+        const int first = kind == KIND_BOUNDARY ? 0 : run->par.nb;
+        /* a list in storage order reads the particle arrays; the rest
+         * (and every field of a list out of order) is copied */
+        int copies = 0;
+        for (int f = 0; f < VIEW_FIELDS; f++)
+            c->view[kind][f] = c->view_buf[kind][f];
+#define FORCE_VIEW_ALIAS(a, name, vw, how, when)                                                \
+    if (FORCE_NEEDS_VIEW_##how && (when)) {                                                       \
+        if (c->in_order[kind] && VIEW_ARRAY_##vw(p))                                            \
+            c->view[kind][VIEW_##vw] = VIEW_ARRAY_##vw(p) + first;                            \
+        else                                                                                      \
+            copies = 1;                                                                           \
+    }
+        FORCE_INPUTS(FORCE_VIEW_ALIAS, _)
+#undef FORCE_VIEW_ALIAS
+        if (!copies)
+            continue;
+        sph_real *const *v = c->view_buf[kind];
+        const int aliased = c->in_order[kind];
         SPH_PARALLEL_FOR
         for (int e = 0; e < c->start[kind][c->nct]; e++) {
             const int j = list[e];
             (void)j;
 #define FORCE_VIEW_COPY(a, name, view, how, when)                                                 \
-    if (FORCE_NEEDS_VIEW_##how && (when))                                                         \
+    if (FORCE_NEEDS_VIEW_##how && (when) && !(aliased && VIEW_ARRAY_##view(p)))                   \
         v[VIEW_##view][e] = VIEW_VALUE_##view(p, j);
             FORCE_INPUTS(FORCE_VIEW_COPY, _)
 #undef FORCE_VIEW_COPY
@@ -109,7 +127,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     const struct sph_particles *p = &run->p;
     const sph_pos *cx = c->cx[k2], *cz = c->cz[k2];
     const int *list = c->list[k2];
-    sph_real *const *v = c->view[k2];
+    const sph_real *const *v = c->view[k2];
     const __m512d vxi = _mm512_set1_pd(xi), vzi = _mm512_set1_pd(zi);
     const __m512d vlim = _mm512_set1_pd(run->par.fourh2), vmin = _mm512_set1_pd(1.e-18);
     const __m256i vi = _mm256_set1_epi32(i);

@@ -43,6 +43,18 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_VALUE_TXZ(p, i) ((p)->txz[i])
 #define VIEW_VALUE_TZZ(p, i) ((p)->tzz[i])
 #define VIEW_VALUE_PVOL(p, i) ((p)->pvol[i])
+/* the particle array of each, NULL for the computed ones */
+#define VIEW_ARRAY_U(p) ((p)->u)
+#define VIEW_ARRAY_W(p) ((p)->w)
+#define VIEW_ARRAY_RHO(p) ((p)->rho)
+#define VIEW_ARRAY_CS(p) ((p)->cs)
+#define VIEW_ARRAY_PR(p) ((p)->pr)
+#define VIEW_ARRAY_M(p) ((p)->m)
+#define VIEW_ARRAY_TR(p) ((const sph_real *)NULL)
+#define VIEW_ARRAY_TXX(p) ((p)->txx)
+#define VIEW_ARRAY_TXZ(p) ((p)->txz)
+#define VIEW_ARRAY_TZZ(p) ((p)->tzz)
+#define VIEW_ARRAY_PVOL(p) ((p)->pvol)
 
 /* Groups of terms: the basic scheme's, and those only some options add.
  * A pair body's accumulation is compiled per set of groups (force_sweep.h),
