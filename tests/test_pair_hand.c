@@ -44,11 +44,11 @@ int main(void)
     const sph_real vdt = pair_dynamic_terms(&run.par, tensile, VISCOSITY_ARTIFICIAL, &g, &io);
     CHECK(vdt > 0);
     CHECK_NEAR(ti[TERM_AX_V], 0, 0); /* receding: no artificial viscosity */
-    pair_acc_add_i(&acc, ti, 1, PAIR_GROUP_BASE);
+    pair_acc_add_i(&acc, ti, 1, PAIR_GROUP_BASE, 0);
     pair_acc_store(p, 0, &acc, PAIR_GROUP_BASE);
     struct pair_acc aj;
     pair_acc_load(p, 1, &aj, PAIR_GROUP_BASE);
-    pair_acc_add_j(&aj, tj, 1, PAIR_GROUP_BASE);
+    pair_acc_add_j(&aj, tj, 1, PAIR_GROUP_BASE, 0);
     pair_acc_store(p, 1, &aj, PAIR_GROUP_BASE);
     printf("a_i = (%.4f, %.4f), a_j = (%.4f, %.4f)\n", (double)p->ax[0], (double)p->az[0],
            (double)p->ax[1], (double)p->az[1]);
@@ -97,8 +97,8 @@ int main(void)
     struct pair_io iol = {in, ti, tj, 1};
     (void)pair_dynamic_terms(&run.par, tensile, VISCOSITY_LAMINAR, &gl, &iol);
     struct pair_acc li = {0}, lj = {0};
-    pair_acc_add_i(&li, ti, 1, PAIR_GROUP_BASE);
-    pair_acc_add_j(&lj, tj, 1, PAIR_GROUP_BASE);
+    pair_acc_add_i(&li, ti, 1, PAIR_GROUP_BASE, 0);
+    pair_acc_add_j(&lj, tj, 1, PAIR_GROUP_BASE, 0);
     printf("laminar: a_v,i = (%.6e, %.6e), de_i/dt = %.6e\n", (double)-ti[TERM_AX_V],
            (double)-ti[TERM_AZ_V], (double)ti[TERM_TE]);
     CHECK_NEAR(-ti[TERM_AX_V], 4.48039e-3, 1e-8);

@@ -61,8 +61,8 @@ int main(void)
     PAIR_GATHER(PAIR_DYNAMIC_INPUTS, p, 0, 1, in, 1);
     (void)pair_dynamic_terms(k, 0, VISCOSITY_LAMINAR_SPS, &g, &io);
     struct pair_acc a = {0}, b = {0};
-    pair_acc_add_i(&a, ti, 1, groups);
-    pair_acc_add_j(&b, tj, 1, groups);
+    pair_acc_add_i(&a, ti, 1, groups, 0);
+    pair_acc_add_j(&b, tj, 1, groups, 0);
     pair_acc_store(p, 0, &a, groups);
     pair_acc_store(p, 1, &b, groups);
     printf("gradients: du/dz = %g (i), %g (j)\n", (double)p->dudz[0], (double)p->dudz[1]);
@@ -84,8 +84,8 @@ int main(void)
     PAIR_GATHER(PAIR_DYNAMIC_INPUTS, p, 0, 1, in, 1);
     (void)pair_dynamic_terms(k, 0, VISCOSITY_LAMINAR_SPS, &g, &io);
     struct pair_acc c = {0}, d = {0};
-    pair_acc_add_i(&c, ti, 1, groups);
-    pair_acc_add_j(&d, tj, 1, groups);
+    pair_acc_add_i(&c, ti, 1, groups, 0);
+    pair_acc_add_j(&d, tj, 1, groups, 0);
     printf("stress force on i: (%g, %g), on j: (%g, %g)\n", (double)c.ax, (double)c.az,
            (double)d.ax, (double)d.az);
     CHECK_NEAR(c.ax, 0.1944, 1e-12);

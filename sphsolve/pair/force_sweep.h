@@ -307,13 +307,6 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
                            SPH_BATCH_LD, &l, b->hi[0], b->hi[1], hi);                             \
     }
 #else
-#if PAIR_FOLDS
-#define FORCE_ADD_I pair_acc_add_folded_i
-#define FORCE_ADD_J pair_acc_add_folded_j
-#else
-#define FORCE_ADD_I pair_acc_add_i
-#define FORCE_ADD_J pair_acc_add_j
-#endif
 #define FORCE_DEFINE_APPLY(name, GROUPS)                                                          \
     static void FORCE_FN(apply_##name)(struct sph_run * run, struct pair_batch * b)               \
     {                                                                                             \
@@ -328,9 +321,9 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
                 cur = i;                                                                          \
                 pair_acc_load(p, cur, &acc, GROUPS);                                              \
             }                                                                                     \
-            FORCE_ADD_I(&acc, &b->ti[0][q], SPH_BATCH_LD, GROUPS);                                \
+            pair_acc_add_i(&acc, &b->ti[0][q], SPH_BATCH_LD, GROUPS, PAIR_FOLDS);                  \
             pair_acc_load(p, j, &aj, GROUPS);                                                     \
-            FORCE_ADD_J(&aj, &b->tj[0][q], SPH_BATCH_LD, GROUPS);                                 \
+            pair_acc_add_j(&aj, &b->tj[0][q], SPH_BATCH_LD, GROUPS, PAIR_FOLDS);                   \
             pair_acc_store(p, j, &aj, GROUPS);                                                    \
         }                                                                                         \
         pair_acc_store(p, cur, &acc, GROUPS);                                                     \
@@ -338,8 +331,6 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
 #endif
 PAIR_GROUP_SETS(FORCE_DEFINE_APPLY)
 #undef FORCE_DEFINE_APPLY
-#undef FORCE_ADD_I
-#undef FORCE_ADD_J
 
 static void FORCE_FN(apply)(struct sph_run *run, struct pair_batch *b)
 {

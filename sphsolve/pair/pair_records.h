@@ -8,7 +8,7 @@
  * pairs, written over the block itself), with i's sign applied. The
  * in-order pass then adds a pair's record to each particle's record with
  * one vector addition. Every lane is the same rounded addition, of the
- * same terms in the same order, as pair_acc_add_folded_i/_j (x - y is
+ * same terms in the same order, as folded pair_acc_add_i/_j (x - y is
  * x + (-y) in IEEE arithmetic, zeros included): the result does not
  * change, only the number of loads and stores.
  *

@@ -210,44 +210,24 @@ static inline void pair_acc_store(struct sph_particles *p, int i, const struct p
 #undef PAIR_ACC_STORE
 }
 
-/* the terms of one pair added to i's sums (ti) or j's (tj), each term on
- * its own */
+/* the terms of one pair added to i's sums (ti) or j's (tj): each term on
+ * its own, or (folded, after pair_fold_batch) only the terms the others
+ * went into; folded and groups are constants where it is inlined */
 SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride,
-                                unsigned groups)
+                                unsigned groups, int folded)
 {
 #define PAIR_ADD_I(name, acc, si, sj, group, into)                                                \
-    if (groups & PAIR_GROUP_##group)                                                              \
+    if ((groups & PAIR_GROUP_##group) && (!folded || TERM_##into == TERM_##name))                 \
         a->acc = a->acc si ti[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_I)
 #undef PAIR_ADD_I
 }
 
 SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stride,
-                                unsigned groups)
+                                unsigned groups, int folded)
 {
 #define PAIR_ADD_J(name, acc, si, sj, group, into)                                                \
-    if (groups & PAIR_GROUP_##group)                                                              \
-        a->acc = a->acc sj tj[TERM_##name * stride];
-    PAIR_TERM_LIST(PAIR_ADD_J)
-#undef PAIR_ADD_J
-}
-
-/* the same after pair_fold_batch: only the terms the others went into */
-SPH_PAIR_FN void pair_acc_add_folded_i(struct pair_acc *a, const sph_real *ti, int stride,
-                                       unsigned groups)
-{
-#define PAIR_ADD_I(name, acc, si, sj, group, into)                                                \
-    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name)                              \
-        a->acc = a->acc si ti[TERM_##name * stride];
-    PAIR_TERM_LIST(PAIR_ADD_I)
-#undef PAIR_ADD_I
-}
-
-SPH_PAIR_FN void pair_acc_add_folded_j(struct pair_acc *a, const sph_real *tj, int stride,
-                                       unsigned groups)
-{
-#define PAIR_ADD_J(name, acc, si, sj, group, into)                                                \
-    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name)                              \
+    if ((groups & PAIR_GROUP_##group) && (!folded || TERM_##into == TERM_##name))                 \
         a->acc = a->acc sj tj[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_J)
 #undef PAIR_ADD_J
