@@ -61,7 +61,7 @@ static void FORCE_FN(views)(struct sph_run *run)
 #define FORCE_VIEW_ALIAS(a, name, vw, how, when)                                                \
     if (FORCE_NEEDS_VIEW_##how && (when)) {                                                       \
         if (c->in_order[kind] && VIEW_ARRAY_##vw(p))                                            \
-            c->view[kind][VIEW_##vw] = VIEW_ARRAY_##vw(p) + first;                            \
+            c->view[kind][VIEW_##vw] = pair_view_at(VIEW_ARRAY_##vw(p), first);               \
         else                                                                                      \
             copies = 1;                                                                           \
     }

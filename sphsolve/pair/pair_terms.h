@@ -55,6 +55,11 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_ARRAY_TXZ(p) ((p)->txz)
 #define VIEW_ARRAY_TZZ(p) ((p)->tzz)
 #define VIEW_ARRAY_PVOL(p) ((p)->pvol)
+/* such an array from slot first on (NULL for none) */
+static inline const sph_real *pair_view_at(const sph_real *a, int first)
+{
+    return a ? a + first : NULL;
+}
 
 /* Groups of terms: the basic scheme's, and those only some options add.
  * A pair body's accumulation is compiled per set of groups (force_sweep.h),
