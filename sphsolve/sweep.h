@@ -444,10 +444,10 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #ifdef SWEEP_STRIPS
         /* The even rows, then (after a barrier) the odd rows, handed out
          * to the threads row by row (rows differ widely in cost, and the
-         * flow moves: dealing them dynamically balances best). Rows of one
-         * parity never write the same particle, so every particle receives
-         * its terms in an order fixed by the grid alone: the same for any
-         * number of threads. */
+         * flow moves: dealing them dynamically, costliest first, balances
+         * best: cells_row_order). Rows of one parity never write the same
+         * particle, so every particle receives its terms in an order fixed
+         * by the grid alone: the same for any number of threads. */
         (void)nct;
         const int *order = run->cells.row_order;
         for (int parity = 0; parity < 2; parity++) {

@@ -119,9 +119,8 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
     }
 static inline __attribute__((always_inline)) int
 FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2, int j3, int i,
-                      sph_pos xi,
-                      sph_pos zi, struct pair_batch *b, const int tensile, const int sps,
-                      const int grad)
+                      sph_pos xi, sph_pos zi, struct pair_batch *b, const int tensile,
+                      const int sps, const int grad)
 {
     const struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -165,23 +164,23 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
         FORCE_PUT_##how(name);
     /* the two stretches [j0, j1) and [j2, j3), one setup */
     for (int stretch = 0; stretch < 2; stretch++) {
-    const int lo = stretch ? j2 : j0, hi = stretch ? j3 : j1;
-    for (int jj = lo; jj < hi; jj += 8) {
-        __mmask8 valid;
-        __m512d dx, dz;
-        const __mmask8 m =
-            pair_search_test8(cx, cz, jj, hi, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
-        if (!m)
-            continue;
-        const __m256i vj =
-            _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
-        _mm256_storeu_si256((__m256i *)(bj + n), vj);
-        _mm256_storeu_si256((__m256i *)(bi + n), vi);
-        PUT(bdx, dx);
-        PUT(bdz, dz);
-        FORCE_INPUTS(FORCE_PUT, _)
-        n += __builtin_popcount(m);
-    }
+        const int lo = stretch ? j2 : j0, hi = stretch ? j3 : j1;
+        for (int jj = lo; jj < hi; jj += 8) {
+            __mmask8 valid;
+            __m512d dx, dz;
+            const __mmask8 m =
+                pair_search_test8(cx, cz, jj, hi, vxi, vzi, vlim, vmin, &valid, &dx, &dz);
+            if (!m)
+                continue;
+            const __m256i vj =
+                _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
+            _mm256_storeu_si256((__m256i *)(bj + n), vj);
+            _mm256_storeu_si256((__m256i *)(bi + n), vi);
+            PUT(bdx, dx);
+            PUT(bdz, dz);
+            FORCE_INPUTS(FORCE_PUT, _)
+            n += __builtin_popcount(m);
+        }
     }
 #undef FORCE_PUT
 #undef FORCE_PUT_SUB

@@ -36,7 +36,7 @@ static inline int pair_record_width(unsigned groups) { return groups & PAIR_GROU
 
 /* The lanes of a group set: for each, the term row it takes (lanes past
  * the terms: other rows, used as storage only), i's and j's sign, and the
- * particle array of its sum. Returns the number of lanes with a term. */
+ * particle array of its sum; n: the number of lanes with a term. */
 struct pair_lanes {
     int n;
     int row[16];
