@@ -52,7 +52,7 @@ int main(void)
     const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
     const struct pair_geom g = {drx, drz, rr2, R(0.1), R(0.0), R(3.0), R(0.0), R(3.0)};
     sph_real in[PAIR_INPUTS], ti[PAIR_TERMS], tj[PAIR_TERMS];
-    struct pair_io io = {in, ti, tj, 1};
+    struct pair_io io = {in, ti, tj, 1, 1, 0};
     const unsigned groups = pair_term_groups(VISCOSITY_LAMINAR_SPS);
 
     /* the first sweep: stresses 0, so only the gradients come out */

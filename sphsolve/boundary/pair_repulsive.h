@@ -36,6 +36,7 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
     const struct sph_params *k = &run->par;
     const struct sph_particles *p = &run->p;
     const int nb = k->nb;
+    const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
     /* most batches, away from the walls, have none: a vectorised look first */
     int any = 0;
     for (int q = 0; q < b->n; q++)
@@ -46,9 +47,9 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         const int i = b->i[q], j = b->j[q];
         if (i >= nb && j >= nb)
             continue;
-        struct pair_io c = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};
+        struct pair_io c = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD, SPH_BATCH_LD, 0};
         for (int t = 0; t < PAIR_TERMS; t++)
-            c.ti[t * c.stride] = c.tj[t * c.stride] = R(0.0);
+            c.ti[t * c.tstride] = c.tj[t * c.tstride] = R(0.0);
         const sph_pos drx = b->drx[q], drz = b->drz[q];
         const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
         const sph_real dux = PAIR_IN(&c, DUX), duz = PAIR_IN(&c, DUZ);
@@ -72,6 +73,11 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
             PAIR_TJ(&c, AZ_P) = fz;
             PAIR_TJ(&c, AX_V) = -(temp * dux);
             PAIR_TJ(&c, AZ_V) = -(temp * duz);
+        }
+        /* folded as the terms pass folds its terms (pair_terms_store) */
+        if (PAIR_FOLDS) {
+            pair_fold_batch(c.ti, c.tstride, 1, groups);
+            pair_fold_batch(c.tj, c.tstride, 1, groups);
         }
     }
 }

@@ -12,15 +12,15 @@ SPH_PAIR_FN void gradients_term(const struct pair_geom *g, struct pair_io *c)
 {
     const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
     const sph_real xj = PAIR_IN(c, VJ) * g->frx, zj = PAIR_IN(c, VJ) * g->frz;
-    PAIR_TI(c, DUDX) = dux * xj;
-    PAIR_TI(c, DUDZ) = dux * zj;
-    PAIR_TI(c, DWDX) = duz * xj;
-    PAIR_TI(c, DWDZ) = duz * zj;
+    PAIR_PUT_I(c, DUDX, dux * xj);
+    PAIR_PUT_I(c, DUDZ, dux * zj);
+    PAIR_PUT_I(c, DWDX, duz * xj);
+    PAIR_PUT_I(c, DWDZ, duz * zj);
     const sph_real xi = PAIR_IN(c, VI) * g->frxj, zi = PAIR_IN(c, VI) * g->frzj;
-    PAIR_TJ(c, DUDX) = dux * xi;
-    PAIR_TJ(c, DUDZ) = dux * zi;
-    PAIR_TJ(c, DWDX) = duz * xi;
-    PAIR_TJ(c, DWDZ) = duz * zi;
+    PAIR_PUT_J(c, DUDX, dux * xi);
+    PAIR_PUT_J(c, DUDZ, dux * zi);
+    PAIR_PUT_J(c, DWDX, duz * xi);
+    PAIR_PUT_J(c, DWDZ, duz * zi);
 }
 
 #endif

@@ -240,7 +240,8 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
                 b->frz[q] = jb_ ? fzi : fzj;                                                      \
             }                                                                                     \
             const struct pair_geom g = {drx, drz, rr2, w, fxi, fzi, fxj, fzj};                    \
-            struct pair_io io = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD};         \
+            struct pair_io io = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q],                        \
+                                 SPH_BATCH_LD,  SPH_BATCH_LD, PAIR_FOLDS};                        \
             vdt = r_max(FORCE_TERMS(k, TENSILE, VISCOSITY, &g, &io), vdt);                        \
         }                                                                                         \
     } while (0)
@@ -300,8 +301,6 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
         struct pair_lanes l;                                                                      \
         const int hi = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                         \
         pair_lanes_of(NULL, GROUPS, &l);                                                          \
-        pair_records_pack(&b->ti[0][0], SPH_BATCH_LD, b->n, &l, l.si, hi ? b->hi[0] : NULL);      \
-        pair_records_pack(&b->tj[0][0], SPH_BATCH_LD, b->n, &l, l.sj, hi ? b->hi[1] : NULL);      \
         pair_records_apply(run->cells.acc, b->i, b->j, b->n, &b->ti[0][0], &b->tj[0][0],          \
                            SPH_BATCH_LD, &l, b->hi[0], b->hi[1], hi);                             \
     }
@@ -375,11 +374,6 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #ifdef FORCE_WALLS
     FORCE_WALLS(run, b);
 #endif
-    if (PAIR_FOLDS) {
-        const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
-        pair_fold_batch(&b->ti[0][0], SPH_BATCH_LD, b->n, groups);
-        pair_fold_batch(&b->tj[0][0], SPH_BATCH_LD, b->n, groups);
-    }
     FORCE_FN(apply)(run, b);
     b->n = 0;
 }

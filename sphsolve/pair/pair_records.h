@@ -1,13 +1,13 @@
 /* The default build's in-order pass on AVX-512: each particle's sums as
  * one record of consecutive lanes instead of one array per sum.
  *
- * After pair_fold_batch (pair_terms.h) every accumulator takes one term
- * per pair. The pass below turns a batch's term rows (one row per term,
- * pairs along it) into one record per pair and side (the terms along it,
- * in the lanes of the sums: the transposition of each block of eight
- * pairs, written over the block itself), with i's sign applied. The
- * in-order pass then adds a pair's record to each particle's record with
- * one vector addition. Every lane is the same rounded addition, of the
+ * The default build folds the terms of each accumulator (pair_terms.h:
+ * PAIR_FOLDS), so every accumulator takes one term per pair. The pass
+ * below turns a batch's term rows (one row per term, pairs along it) into
+ * one record per pair and side (the terms along it, in the lanes of the
+ * sums: the transposition of each block of eight pairs, in registers),
+ * with the signs applied, and adds a pair's record to each particle's
+ * record with one vector addition. Every lane is the same rounded addition, of the
  * same terms in the same order, as folded pair_acc_add_i/_j (x - y is
  * x + (-y) in IEEE arithmetic, zeros included): the result does not
  * change, only the number of loads and stores.
@@ -102,35 +102,6 @@ static inline __attribute__((always_inline)) void pair_transpose8(__m512d r[8])
     r[7] = _mm512_shuffle_f64x2(u3, u7, 0xDD);
 }
 
-/* Transposes the term rows t[row x ld] of pairs [0, n) into records, in
- * place: the record of pair q (lanes 0-7) over row (q mod 8)'s block;
- * lanes 8 and 9 (where hi is not NULL) into hi[2q], hi[2q + 1]. Reads up
- * to the next multiple of eight pairs (the rows have that slack:
- * SPH_BATCH_LD). */
-static inline void pair_records_pack(sph_real *t, int ld, int n, const struct pair_lanes *l,
-                                     const double *sign, sph_real *hi)
-{
-    for (int q0 = 0; q0 < n; q0 += 8) {
-        __m512d r[8];
-        for (int a = 0; a < 8; a++)
-            r[a] = pair_row8(t + (size_t)l->row[a] * ld, q0, a, l, sign);
-        pair_transpose8(r);
-        /* the record of pair q0 + k goes over row k's block */
-        for (int a = 0; a < 8; a++)
-            _mm512_storeu_pd(t + (size_t)l->row[a] * ld + q0, r[a]);
-        if (hi) {
-            /* lanes 8 and 9, interleaved pair by pair */
-            const __m512d a = pair_row8(t + (size_t)l->row[8] * ld, q0, 8, l, sign);
-            const __m512d b = pair_row8(t + (size_t)l->row[9] * ld, q0, 9, l, sign);
-            const __m512d lo = _mm512_unpacklo_pd(a, b), hh = _mm512_unpackhi_pd(a, b);
-            const __m512i first = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
-            const __m512i second = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
-            _mm512_storeu_pd(hi + 2 * q0, _mm512_permutex2var_pd(lo, first, hh));
-            _mm512_storeu_pd(hi + 2 * q0 + 8, _mm512_permutex2var_pd(lo, second, hh));
-        }
-    }
-}
-
 /* The sums of particles [i0, i1) from their records into the particle
  * arrays (l from pair_lanes_of with the particles): eight particles at a
  * time by the transposition above */
@@ -154,43 +125,77 @@ static inline void pair_records_unpack(const double *acc, int width, size_t i0, 
             l->field[a][i] = acc[i * (size_t)width + (size_t)a];
 }
 
-/* The in-order pass over the records of a packed batch: pair after pair
- * in the order found, i's record in registers over its consecutive pairs
- * (as the scalar pass of force_sweep.h). acc: the particles' records,
- * width doubles each. */
+/* The in-order pass: pair after pair in the order found, i's record in
+ * registers over its consecutive pairs (as the scalar pass of
+ * force_sweep.h). Each block of eight pairs is transposed from the term
+ * rows (ti, tj[row x ld], folded: pair_terms.h) into its records in
+ * registers, with the signs applied, and added from there. Lanes 8 and 9
+ * (hi: the gradients) go through hii and hij (two per pair). acc: the
+ * particles' records, width doubles each. The rows are read up to the
+ * next multiple of eight pairs (they have that slack: SPH_BATCH_LD). */
 static inline __attribute__((always_inline)) void
 pair_records_apply(double *acc, const int *bi, const int *bj, int n, const sph_real *ti,
-                   const sph_real *tj, int ld, const struct pair_lanes *l, const sph_real *hii,
-                   const sph_real *hij, const int hi)
+                   const sph_real *tj, int ld, const struct pair_lanes *l, sph_real *hii,
+                   sph_real *hij, const int hi)
 {
     const size_t width = hi ? 16 : 8;
-    const double *ri[8], *rj[8];
-    for (int k = 0; k < 8; k++) {
-        ri[k] = ti + (size_t)l->row[k] * ld;
-        rj[k] = tj + (size_t)l->row[k] * ld;
-    }
     int cur = bi[0];
     __m512d alo = _mm512_loadu_pd(acc + (size_t)cur * width);
     __m128d ahi = hi ? _mm_loadu_pd(acc + (size_t)cur * width + 8) : _mm_setzero_pd();
-    for (int q = 0; q < n; q++) {
-        const int i = bi[q], j = bj[q];
-        if (i != cur) {
-            _mm512_storeu_pd(acc + (size_t)cur * width, alo);
-            if (hi)
-                _mm_storeu_pd(acc + (size_t)cur * width + 8, ahi);
-            cur = i;
-            alo = _mm512_loadu_pd(acc + (size_t)cur * width);
-            if (hi)
-                ahi = _mm_loadu_pd(acc + (size_t)cur * width + 8);
+    for (int q0 = 0; q0 < n; q0 += 8) {
+        __m512d ri[8], rj[8];
+        for (int a = 0; a < 8; a++) {
+            ri[a] = pair_row8(ti + (size_t)l->row[a] * ld, q0, a, l, l->si);
+            rj[a] = pair_row8(tj + (size_t)l->row[a] * ld, q0, a, l, l->sj);
         }
-        const int blk = q & ~7;
-        alo = _mm512_add_pd(alo, _mm512_loadu_pd(ri[q & 7] + blk));
-        double *aj = acc + (size_t)j * width;
-        _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), _mm512_loadu_pd(rj[q & 7] + blk)));
+        pair_transpose8(ri);
+        pair_transpose8(rj);
         if (hi) {
-            ahi = _mm_add_pd(ahi, _mm_load_pd(hii + 2 * q));
-            _mm_storeu_pd(aj + 8, _mm_add_pd(_mm_loadu_pd(aj + 8), _mm_load_pd(hij + 2 * q)));
+            /* lanes 8 and 9, interleaved pair by pair */
+            const __m512i first = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
+            const __m512i second = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+            for (int side = 0; side < 2; side++) {
+                const sph_real *t = side ? tj : ti;
+                const double *sign = side ? l->sj : l->si;
+                sph_real *h = side ? hij : hii;
+                const __m512d a = pair_row8(t + (size_t)l->row[8] * ld, q0, 8, l, sign);
+                const __m512d b = pair_row8(t + (size_t)l->row[9] * ld, q0, 9, l, sign);
+                const __m512d lo = _mm512_unpacklo_pd(a, b), hh = _mm512_unpackhi_pd(a, b);
+                _mm512_storeu_pd(h + 2 * q0, _mm512_permutex2var_pd(lo, first, hh));
+                _mm512_storeu_pd(h + 2 * q0 + 8, _mm512_permutex2var_pd(lo, second, hh));
+            }
         }
+        const int m = n - q0 < 8 ? n - q0 : 8;
+        /* the block's pairs, unrolled so that the records stay in registers */
+#define PAIR_RECORD_ADD(k)                                                                        \
+    if ((k) < m) {                                                                                \
+        const int q = q0 + (k), i = bi[q], j = bj[q];                                             \
+        if (i != cur) {                                                                           \
+            _mm512_storeu_pd(acc + (size_t)cur * width, alo);                                     \
+            if (hi)                                                                               \
+                _mm_storeu_pd(acc + (size_t)cur * width + 8, ahi);                                \
+            cur = i;                                                                              \
+            alo = _mm512_loadu_pd(acc + (size_t)cur * width);                                     \
+            if (hi)                                                                               \
+                ahi = _mm_loadu_pd(acc + (size_t)cur * width + 8);                                \
+        }                                                                                         \
+        alo = _mm512_add_pd(alo, ri[k]);                                                          \
+        double *aj = acc + (size_t)j * width;                                                     \
+        _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), rj[k]));                          \
+        if (hi) {                                                                                 \
+            ahi = _mm_add_pd(ahi, _mm_load_pd(hii + 2 * q));                                      \
+            _mm_storeu_pd(aj + 8, _mm_add_pd(_mm_loadu_pd(aj + 8), _mm_load_pd(hij + 2 * q)));    \
+        }                                                                                         \
+    }
+        PAIR_RECORD_ADD(0)
+        PAIR_RECORD_ADD(1)
+        PAIR_RECORD_ADD(2)
+        PAIR_RECORD_ADD(3)
+        PAIR_RECORD_ADD(4)
+        PAIR_RECORD_ADD(5)
+        PAIR_RECORD_ADD(6)
+        PAIR_RECORD_ADD(7)
+#undef PAIR_RECORD_ADD
     }
     _mm512_storeu_pd(acc + (size_t)cur * width, alo);
     if (hi)

@@ -146,10 +146,11 @@ enum {
  *   X(TERM, accumulator, sign for i, sign for j, group, into)
  * Legacy-exact builds add each term on its own (its own rounded addition,
  * as the legacy). The default build first adds each term to the term
- * `into` of its accumulator (pair_fold_batch: ((P + S) + V) for the
- * accelerations), so every accumulator takes one addition per pair and
- * the in-order pass is one vector addition per particle (pair_records.h).
- * A term's signs are those of its `into`. */
+ * `into` of its accumulator (((P + S) + V) for the accelerations: the
+ * terms pass as it writes them, PAIR_PUT_I below; pair_fold_batch for
+ * terms written afterwards), so every accumulator takes one addition per
+ * pair and the in-order pass is one vector addition per particle
+ * (pair_records.h). A term's signs are those of its `into`. */
 #define PAIR_TERM_LIST(X)                                                                         \
     X(AX_P, ax, -, +, BASE, AX_P) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */    \
     X(AZ_P, az, -, +, BASE, AZ_P)                                                                 \
@@ -216,8 +217,7 @@ static inline void pair_acc_store(struct sph_particles *p, int i, const struct p
 }
 
 /* the terms of one pair added to i's sums (ti) or j's (tj): each term on
- * its own, or (folded, after pair_fold_batch) only the terms the others
- * went into; folded and groups are constants where it is inlined */
+ * its own, or (folded) only the terms the others went into; folded and groups are constants where it is inlined */
 SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride,
                                 unsigned groups, int folded)
 {
@@ -239,8 +239,8 @@ SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stri
 }
 
 /* The default build's folding of the terms of pairs [0, n) of the term
- * rows t[TERM_* x ld] (a batch's ti or tj): each term added to its
- * `into`, in list order */
+ * rows t[TERM_* x ld] (a batch's ti or tj, or one pair's column): each
+ * term added to its `into`, in list order */
 static inline void pair_fold_batch(sph_real *t, int ld, int n, unsigned groups)
 {
 #define PAIR_FOLD(name, acc, si, sj, group, into)                                                 \
@@ -264,15 +264,37 @@ struct pair_geom {
 };
 
 /* A pair's inputs (in[IN_* x stride]) and the terms it writes for i and j
- * (ti, tj[TERM_* x stride]): the batch's columns for this pair. */
+ * (ti, tj[TERM_* x tstride]): the batch's columns for this pair. With
+ * fold set (the default build's terms pass) a term is added to its `into`
+ * as it is written, so that a batch holds the folded terms without a
+ * second pass: the terms must then be written in list order (the bodies
+ * call pressure, then viscosity, then rates) and the rows of the terms
+ * folded away are left as they were. fold is a constant where inlined. */
 struct pair_io {
     const sph_real *in;
     sph_real *ti, *tj;
-    int stride;
+    int stride, tstride;
+    int fold;
+};
+/* each term's `into` (PAIR_TERM_LIST) */
+enum {
+#define PAIR_TERM_INTO(name, acc, si, sj, group, into) INTO_##name = TERM_##into,
+    PAIR_TERM_LIST(PAIR_TERM_INTO)
+#undef PAIR_TERM_INTO
 };
 #define PAIR_IN(c, name) ((c)->in[IN_##name * (c)->stride])
-#define PAIR_TI(c, name) ((c)->ti[TERM_##name * (c)->stride])
-#define PAIR_TJ(c, name) ((c)->tj[TERM_##name * (c)->stride])
+#define PAIR_TI(c, name) ((c)->ti[TERM_##name * (c)->tstride])
+#define PAIR_TJ(c, name) ((c)->tj[TERM_##name * (c)->tstride])
+/* writing a term: PAIR_PUT_I(c, AX_P, value) */
+#define PAIR_PUT_(t, c, name, v)                                                                  \
+    do {                                                                                          \
+        if ((c)->fold && (int)INTO_##name != (int)TERM_##name)                                    \
+            (c)->t[INTO_##name * (c)->tstride] += (v);                                            \
+        else                                                                                      \
+            (c)->t[TERM_##name * (c)->tstride] = (v);                                             \
+    } while (0)
+#define PAIR_PUT_I(c, name, v) PAIR_PUT_(ti, c, name, v)
+#define PAIR_PUT_J(c, name, v) PAIR_PUT_(tj, c, name, v)
 
 /* the work of a force in the energy equation, for i and for j */
 struct pair_work {

@@ -22,10 +22,10 @@ SPH_PAIR_FN sph_real pressure_term(const struct sph_params *k, int tensile,
         p_v = p_v + PAIR_IN(c, TENSILE) * fab;
     }
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
-    PAIR_TI(c, AX_P) = mj * p_v * g->frx;
-    PAIR_TI(c, AZ_P) = mj * p_v * g->frz;
-    PAIR_TJ(c, AX_P) = mi * p_v * g->frxj;
-    PAIR_TJ(c, AZ_P) = mi * p_v * g->frzj;
+    PAIR_PUT_I(c, AX_P, mj * p_v * g->frx);
+    PAIR_PUT_I(c, AZ_P, mj * p_v * g->frz);
+    PAIR_PUT_J(c, AX_P, mi * p_v * g->frxj);
+    PAIR_PUT_J(c, AZ_P, mi * p_v * g->frzj);
     return p_v;
 }
 

@@ -14,19 +14,19 @@ SPH_PAIR_FN void rates_term(const struct pair_geom *g, struct pair_io *c, sph_re
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
     const sph_real term1i = R(0.5) * p_v * (g->frx * dux + g->frz * duz);
     const sph_real term1j = R(0.5) * p_v * (g->frxj * dux + g->frzj * duz);
-    PAIR_TI(c, TE) = mj * (term1i + visc.i);
-    PAIR_TJ(c, TE) = mi * (term1j + visc.j);
+    PAIR_PUT_I(c, TE, mj * (term1i + visc.i));
+    PAIR_PUT_J(c, TE, mi * (term1j + visc.j));
 
-    PAIR_TI(c, RHO) = mj * (dux * g->frx + duz * g->frz);
-    PAIR_TJ(c, RHO) = mi * (dux * g->frxj + duz * g->frzj);
+    PAIR_PUT_I(c, RHO, mj * (dux * g->frx + duz * g->frz));
+    PAIR_PUT_J(c, RHO, mi * (dux * g->frxj + duz * g->frzj));
 
     const sph_real one_over_rhobar = R(2.0) / PAIR_IN(c, RHO_SUM);
     const sph_real sj = mj * g->wab * one_over_rhobar;
-    PAIR_TI(c, UX) = dux * sj;
-    PAIR_TI(c, WX) = duz * sj;
+    PAIR_PUT_I(c, UX, dux * sj);
+    PAIR_PUT_I(c, WX, duz * sj);
     const sph_real si = mi * g->wab * one_over_rhobar;
-    PAIR_TJ(c, UX) = dux * si;
-    PAIR_TJ(c, WX) = duz * si;
+    PAIR_PUT_J(c, UX, dux * si);
+    PAIR_PUT_J(c, WX, duz * si);
 }
 
 #endif

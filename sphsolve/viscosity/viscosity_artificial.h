@@ -30,10 +30,10 @@ SPH_PAIR_FN struct pair_work viscosity_artificial_term(const struct sph_params *
     const sph_real dot = (sph_real)(g->drx * dux + g->drz * duz);
     const sph_real pi_visc = viscosity_artificial(k, dot, g->rr2, cbar, robar);
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
-    PAIR_TI(c, AX_V) = mj * pi_visc * g->frx;
-    PAIR_TI(c, AZ_V) = mj * pi_visc * g->frz;
-    PAIR_TJ(c, AX_V) = mi * pi_visc * g->frxj;
-    PAIR_TJ(c, AZ_V) = mi * pi_visc * g->frzj;
+    PAIR_PUT_I(c, AX_V, mj * pi_visc * g->frx);
+    PAIR_PUT_I(c, AZ_V, mj * pi_visc * g->frz);
+    PAIR_PUT_J(c, AX_V, mi * pi_visc * g->frxj);
+    PAIR_PUT_J(c, AZ_V, mi * pi_visc * g->frzj);
     return (struct pair_work){R(0.5) * pi_visc * (g->frx * dux + g->frz * duz),
                               R(0.5) * pi_visc * (g->frxj * dux + g->frzj * duz)};
 }

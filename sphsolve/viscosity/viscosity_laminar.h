@@ -24,10 +24,10 @@ SPH_PAIR_FN struct pair_work viscosity_laminar_term(const struct sph_params *k,
         (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgi / (g->rr2 + k->eta2)));
     const sph_real tj =
         (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rgj / (g->rr2 + k->eta2)));
-    PAIR_TI(c, AX_V) = -(mj * ti * dux);
-    PAIR_TI(c, AZ_V) = -(mj * ti * duz);
-    PAIR_TJ(c, AX_V) = -(mi * tj * dux);
-    PAIR_TJ(c, AZ_V) = -(mi * tj * duz);
+    PAIR_PUT_I(c, AX_V, -(mj * ti * dux));
+    PAIR_PUT_I(c, AZ_V, -(mj * ti * duz));
+    PAIR_PUT_J(c, AX_V, -(mi * tj * dux));
+    PAIR_PUT_J(c, AZ_V, -(mi * tj * duz));
     const sph_real v2 = dux * dux + duz * duz;
     return (struct pair_work){-(R(0.5) * ti * v2), -(R(0.5) * tj * v2)};
 }

@@ -21,10 +21,10 @@ SPH_PAIR_FN struct pair_work viscosity_laminar_sps_term(const struct sph_params 
     const sph_real sxj = txx * g->frxj + txz * g->frzj, szj = txz * g->frxj + tzz * g->frzj;
     const sph_real mi = PAIR_IN(c, MI), mj = PAIR_IN(c, MJ);
     /* negated: i's accumulation subtracts (pair_terms.h) */
-    PAIR_TI(c, AX_S) = -(mj * sxi);
-    PAIR_TI(c, AZ_S) = -(mj * szi);
-    PAIR_TJ(c, AX_S) = -(mi * sxj);
-    PAIR_TJ(c, AZ_S) = -(mi * szj);
+    PAIR_PUT_I(c, AX_S, -(mj * sxi));
+    PAIR_PUT_I(c, AZ_S, -(mj * szi));
+    PAIR_PUT_J(c, AX_S, -(mi * sxj));
+    PAIR_PUT_J(c, AZ_S, -(mi * szj));
     const struct pair_work lam = viscosity_laminar_term(k, g, c);
     const sph_real dux = PAIR_IN(c, DUX), duz = PAIR_IN(c, DUZ);
     return (struct pair_work){lam.i - R(0.5) * (dux * sxi + duz * szi),
