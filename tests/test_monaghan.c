@@ -5,7 +5,8 @@
  * the fluid particle at three distances from the wall (q = 0.125, 0.5,
  * 0.95), on the normal and offset along the wall, approaching and
  * receding; and zero where the force must vanish (q >= 1, behind the wall,
- * beyond the neighbour spacing). */
+ * beyond the neighbour spacing). And the force's cosine (the default
+ * build's polynomial) against the library's over [0, pi]. */
 #include "boundary/monaghan_force.h"
 #include "check.h"
 
@@ -71,5 +72,16 @@ int main(void)
     printf("45-degree wall: f = (%.6g, %.6g), |f| formula %.6g\n", (double)fx, (double)fz, want);
     CHECK_NEAR(fx, -s * want, 1e-5 * want);
     CHECK_NEAR(fz, s * want, 1e-5 * want);
+    /* the cosine: 1e-15 in double (the series' remainder is 2e-18; the
+     * rest is rounding), the library's own accuracy in single precision */
+    const double ctol = sizeof(sph_real) == sizeof(double) ? 1e-15 : 2e-7;
+    double worst = 0;
+    for (int n = 0; n <= 1000; n++) {
+        const double x = M_PI * n / 1000;
+        const double e = fabs((double)monaghan_cos((sph_real)x) - cos((double)(sph_real)x));
+        worst = e > worst ? e : worst;
+    }
+    printf("cosine on [0, pi]: largest deviation from the library %.3g\n", worst);
+    CHECK_NEAR(worst, 0.0, ctol);
     return check_summary("test_monaghan");
 }

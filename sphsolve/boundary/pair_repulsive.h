@@ -8,7 +8,9 @@
  *
  * The terms pass computes the fluid-fluid terms of every pair, vectorised;
  * then pair_repulsive_walls rewrites the few pairs with a boundary
- * particle, one by one (the wall force has branches and a cosine). */
+ * particle: one by one in legacy-exact builds, in a vectorised pass over
+ * the batch in the default build (the force is free of branches, and its
+ * cosine is a polynomial there: monaghan_force.h). */
 #ifndef SPH_PAIR_REPULSIVE_H
 #define SPH_PAIR_REPULSIVE_H
 
@@ -43,6 +45,7 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         any |= (b->i[q] < nb) | (b->j[q] < nb);
     if (!any)
         return;
+#if SPH_LEGACY_EXACT
     for (int q = 0; q < b->n; q++) {
         const int i = b->i[q], j = b->j[q];
         if (i >= nb && j >= nb)
@@ -74,12 +77,47 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
             PAIR_TJ(&c, AX_V) = -(temp * dux);
             PAIR_TJ(&c, AZ_V) = -(temp * duz);
         }
-        /* folded as the terms pass folds its terms (pair_terms_store) */
-        if (PAIR_FOLDS) {
-            pair_fold_batch(c.ti, c.tstride, 1, groups);
-            pair_fold_batch(c.tj, c.tstride, 1, groups);
-        }
     }
+    (void)groups;
+#else
+    /* Only the rows the accumulation reads (the folded ones: PAIR_FOLDS),
+     * with the values the one-by-one rewrite above folds to: the fluid
+     * particle's ((P + S) + V) of the wall force P and the wall viscosity
+     * V, S = 0 (with the stress terms), and zero for every other term. */
+    const int sps = (groups & PAIR_GROUP_SPS) != 0;
+    _Static_assert(PAIR_FOLDS, "the default build folds the terms");
+#pragma omp simd
+    for (int q = 0; q < b->n; q++) {
+        const int i = b->i[q], j = b->j[q];
+        if (i >= nb && j >= nb)
+            continue;
+        /* wb the boundary particle, wf the fluid one; r_f - r_b = sg r_ij */
+        const int jb = j < nb, wb = jb ? j : i, wf = jb ? i : j;
+        const sph_real sg = jb ? R(1.0) : R(-1.0);
+        const sph_pos drx = b->drx[q], drz = b->drz[q];
+        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+        const sph_real dux = b->in[IN_DUX][q], duz = b->in[IN_DUZ][q];
+        const sph_pos rgrad = drx * b->frx[q] + drz * b->frz[q];
+        struct monaghan_wall w;
+        pair_wall_of(run, wb, &w);
+        sph_real fx, fz;
+        monaghan_force(k, &w, sg * drx, sg * drz, sg * dux, sg * duz, p->cs[wf], p->z[wf], &fx, &fz);
+        const sph_real temp = (sph_real)(p->pvol[wf] * k->visc_wall * (rgrad / (rr2 + k->eta2)));
+        /* i's terms subtract, j's add (pair_terms.h) */
+        const sph_real px = jb ? -fx : fx, pz = jb ? -fz : fz;
+        const sph_real vx = -(temp * dux), vz = -(temp * duz);
+        const sph_real ax = sps ? (px + R(0.0)) + vx : px + vx;
+        const sph_real az = sps ? (pz + R(0.0)) + vz : pz + vz;
+#define PAIR_WALL_ROW(name, acc, si, sj, group, into)                                             \
+    if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name) {                            \
+        const sph_real v_ = TERM_##name == TERM_AX_P ? ax : TERM_##name == TERM_AZ_P ? az : R(0.0); \
+        b->ti[TERM_##name][q] = jb ? v_ : R(0.0);                                                 \
+        b->tj[TERM_##name][q] = jb ? R(0.0) : v_;                                                 \
+    }
+        PAIR_TERM_LIST(PAIR_WALL_ROW)
+#undef PAIR_WALL_ROW
+    }
+#endif
 }
 
 #endif
