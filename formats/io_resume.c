@@ -19,17 +19,50 @@ static size_t type_size(int type)
     }
 }
 
-/* CRC-32 (IEEE 802.3, reflected 0xEDB88320), bitwise: the snapshot is
- * written once per output, so speed does not matter here. */
+/* CRC-32 (IEEE 802.3, reflected 0xEDB88320), eight bytes at a time by
+ * the tables of slicing-by-8: a snapshot is written at every output, and
+ * bit by bit its CRC took a few per cent of a small case's run.
+ * crc_table[t][b] is the CRC of byte b followed by t zero bytes. */
+static uint32_t crc_table[8][256];
+
+static const uint32_t (*crc_tables(void))[256]
+{
+    /* built on first use; the snapshots are written and read by one thread */
+    static int ready;
+    if (!ready) {
+        for (uint32_t b = 0; b < 256; b++) {
+            uint32_t c = b;
+            for (int k = 0; k < 8; k++)
+                c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+            crc_table[0][b] = c;
+        }
+        for (int t = 1; t < 8; t++)
+            for (int b = 0; b < 256; b++)
+                crc_table[t][b] =
+                    (crc_table[t - 1][b] >> 8) ^ crc_table[0][crc_table[t - 1][b] & 0xffu];
+        ready = 1;
+    }
+    return (const uint32_t(*)[256])crc_table;
+}
+
+static uint32_t le32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
 uint32_t io_resume_crc32(uint32_t crc, const void *data, size_t n)
 {
+    const uint32_t(*t)[256] = crc_tables();
     const unsigned char *p = data;
     crc = ~crc;
-    for (size_t i = 0; i < n; i++) {
-        crc ^= p[i];
-        for (int k = 0; k < 8; k++)
-            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    for (; n >= 8; n -= 8, p += 8) {
+        const uint32_t lo = crc ^ le32(p), hi = le32(p + 4);
+        crc = t[7][lo & 0xffu] ^ t[6][(lo >> 8) & 0xffu] ^ t[5][(lo >> 16) & 0xffu] ^
+              t[4][lo >> 24] ^ t[3][hi & 0xffu] ^ t[2][(hi >> 8) & 0xffu] ^
+              t[1][(hi >> 16) & 0xffu] ^ t[0][hi >> 24];
     }
+    for (; n > 0; n--, p++)
+        crc = (crc >> 8) ^ t[0][(crc ^ *p) & 0xffu];
     return ~crc;
 }
 

@@ -54,6 +54,10 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
     if (!order)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
     c->row_order = order;
+    atomic_int *done = realloc(c->row_done, cap * sizeof *done);
+    if (!done)
+        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+    c->row_done = done;
     struct sph_row_cost *cost = realloc(c->row_cost, cap * sizeof *cost);
     if (!cost)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
@@ -371,8 +375,10 @@ void cells_row_order(struct sph_cells *c)
         }
         qsort(rc + first, (size_t)(n - first), sizeof *rc, row_cmp);
     }
-    for (int q = 0; q < n; q++)
+    for (int q = 0; q < n; q++) {
         c->row_order[q] = rc[q].row;
+        atomic_init(&c->row_done[q], 0);
+    }
 }
 
 void cells_free(struct sph_cells *c)
@@ -388,6 +394,7 @@ void cells_free(struct sph_cells *c)
     free(c->cell_of);
     free(c->sort_count);
     free(c->row_order);
+    free(c->row_done);
     free(c->acc);
     free(c->row_cost);
     free(c->sort_order);

@@ -22,8 +22,9 @@ void cells_sort_fluid(struct sph_run *run);
 void cells_free(struct sph_cells *c);
 /* The default build's sweep order of the rows (run->cells.row_order): the
  * even rows, then the odd ones, each set costliest first by the particle
- * counts of the lists, so that the threads dealing them end together.
- * Rows of one parity share no particle: the order changes no result. */
+ * counts of the lists, so that the threads dealing them end together;
+ * every row marked not yet swept (row_done). Rows of one parity share no
+ * particle: the order changes no result. */
 void cells_row_order(struct sph_cells *c);
 
 /* check_limits: particles outside the container are parked at

@@ -49,6 +49,9 @@ struct pair_batch {
     _Alignas(64) sph_real in[SPH_BATCH_INPUTS][SPH_BATCH_LD];
     _Alignas(64) sph_real ti[SPH_BATCH_TERMS][SPH_BATCH_LD];
     _Alignas(64) sph_real tj[SPH_BATCH_TERMS][SPH_BATCH_LD];
+    /* scratch: the places of the pairs with a boundary particle
+     * (boundary/pair_repulsive.h) */
+    _Alignas(64) int wall[SPH_BATCH_CAP + 8];
     /* the records' lanes 8 and 9 of i and j, two per pair (pair/pair_records.h) */
     _Alignas(64) sph_real hi[2][2 * SPH_BATCH_LD];
 };

@@ -4,6 +4,7 @@
 #ifndef SPH_RUN_H
 #define SPH_RUN_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -126,6 +127,7 @@ struct sph_cells {
     int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */
     int *sort_order;          /* and its new order of the slots (one per particle) */
     int *row_order;           /* the sweep's rows, costliest first per parity (cap) */
+    atomic_int *row_done;     /* 1 once the sweep has added all of a row's pairs (cap) */
     int acc_width;            /* doubles per particle record of the force sums, 0: none */
     double *acc;              /* those records (pair/pair_records.h), one per particle */
     struct sph_row_cost {

@@ -337,6 +337,19 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
 #endif
 
 #ifdef SWEEP_STRIPS
+#ifndef SPH_SWEEP_WAIT_ROW
+#define SPH_SWEEP_WAIT_ROW
+/* until row r is marked done by the thread sweeping it */
+static inline void sweep_wait_row(atomic_int *done, int r)
+{
+    while (!atomic_load_explicit(&done[r], memory_order_acquire)) {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
+}
+#endif
+
 /* the pairs of i with entries [j0, j1) of the kind-k2 lists, appended to
  * the batch: by pair_search.h, unless the includer searches itself */
 #ifndef SWEEP_SEARCH_RANGE
@@ -442,21 +455,32 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
 #ifdef SWEEP_STRIPS
-        /* The even rows, then (after a barrier) the odd rows, handed out
-         * to the threads row by row (rows differ widely in cost, and the
-         * flow moves: dealing them dynamically, costliest first, balances
-         * best: cells_row_order). Rows of one parity never write the same
-         * particle, so every particle receives its terms in an order fixed
-         * by the grid alone: the same for any number of threads. */
+        /* The even rows, then the odd rows, handed out to the threads row
+         * by row in that order (rows differ widely in cost, and the flow
+         * moves: dealing them dynamically, costliest first, balances best:
+         * cells_row_order). Rows of one parity never write the same
+         * particle, and an odd row starts only once the even rows beside
+         * it (the only rows that write into its particles or it into
+         * theirs) are done, so every particle receives its terms in an
+         * order fixed by the grid alone (the even row's first): the same
+         * for any number of threads. Waiting for those two rows instead of
+         * for all even rows spares the barrier; no even row waits, and
+         * the rows are dealt in order (monotonic), so the wait ends. */
         (void)nct;
         const int *order = run->cells.row_order;
-        for (int parity = 0; parity < 2; parity++) {
-            const int q0 = parity ? (ncz + 1) / 2 : 0, q1 = parity ? ncz : (ncz + 1) / 2;
-#pragma omp for schedule(dynamic, 1) nowait
-            for (int q = q0; q < q1; q++)
-                SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, order[q]);
+        atomic_int *done = run->cells.row_done;
+#pragma omp for schedule(monotonic : dynamic, 1) nowait
+        for (int q = 0; q < ncz; q++) {
+            const int r = order[q];
+            if (r & 1) {
+                sweep_wait_row(done, r - 1);
+                if (r + 1 < ncz)
+                    sweep_wait_row(done, r + 1);
+            }
+            SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, r);
+            /* the row's sums complete before it is marked done */
             SWEEP_DRAIN(run, tctx);
-#pragma omp barrier
+            atomic_store_explicit(&done[r], 1, memory_order_release);
         }
 #else
         for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {

@@ -1,7 +1,8 @@
 /* RESUME.bin's container (formats/io_resume.h): what is written reads back
  * bit for bit, and every kind of damage is refused with a message naming
  * the file: truncation at any byte, any flipped bit, a missing section, a
- * wrong type or count, trailing bytes. */
+ * wrong type or count, trailing bytes. And the CRC-32: its check value,
+ * and agreement with a bit-by-bit CRC for every length and alignment. */
 #include <stdint.h>
 #include <unistd.h>
 
@@ -30,8 +31,41 @@ static char *write_sample(const char *path, size_t *len)
     return text;
 }
 
+/* CRC-32, bit by bit, as the definition reads */
+static uint32_t crc32_bitwise(uint32_t crc, const unsigned char *p, size_t n)
+{
+    crc = ~crc;
+    for (size_t i = 0; i < n; i++) {
+        crc ^= p[i];
+        for (int k = 0; k < 8; k++)
+            crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+static void check_crc(void)
+{
+    /* the standard check value of CRC-32 */
+    CHECK(io_resume_crc32(0, "123456789", 9) == 0xCBF43926u);
+    unsigned char buf[300];
+    uint32_t x = 12345;
+    for (size_t i = 0; i < sizeof buf; i++) {
+        x = x * 1103515245u + 12345u;
+        buf[i] = (unsigned char)(x >> 16);
+    }
+    int bad = 0;
+    for (size_t off = 0; off < 9; off++)
+        for (size_t n = 0; off + n <= sizeof buf; n++)
+            bad += io_resume_crc32(7, buf + off, n) != crc32_bitwise(7, buf + off, n);
+    CHECK(bad == 0);
+    /* in pieces, as the writer feeds it */
+    CHECK(io_resume_crc32(io_resume_crc32(0, buf, 13), buf + 13, 200) ==
+          crc32_bitwise(0, buf, 213));
+}
+
 int main(void)
 {
+    check_crc();
     char path[] = "/tmp/test_io_resume_XXXXXX";
     int fd = mkstemp(path);
     CHECK(fd >= 0);

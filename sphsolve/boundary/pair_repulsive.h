@@ -86,11 +86,16 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
      * V, S = 0 (with the stress terms), and zero for every other term. */
     const int sps = (groups & PAIR_GROUP_SPS) != 0;
     _Static_assert(PAIR_FOLDS, "the default build folds the terms");
-#pragma omp simd
+    /* the wall pairs' places first (a few in most batches), so that the
+     * vectorised pass computes the force for them alone */
+    int *wq = b->wall, nw = 0;
     for (int q = 0; q < b->n; q++) {
-        const int i = b->i[q], j = b->j[q];
-        if (i >= nb && j >= nb)
-            continue;
+        wq[nw] = q;
+        nw += (b->i[q] < nb) | (b->j[q] < nb);
+    }
+#pragma omp simd
+    for (int t = 0; t < nw; t++) {
+        const int q = wq[t], i = b->i[q], j = b->j[q];
         /* wb the boundary particle, wf the fluid one; r_f - r_b = sg r_ij */
         const int jb = j < nb, wb = jb ? j : i, wf = jb ? i : j;
         const sph_real sg = jb ? R(1.0) : R(-1.0);
