@@ -50,18 +50,14 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
     if (!count)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
     c->sort_count = count;
-    int *order = realloc(c->row_order, cap * sizeof *order);
-    if (!order)
+    atomic_int *claim = realloc(c->row_claim, cap * sizeof *claim);
+    if (!claim)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
-    c->row_order = order;
+    c->row_claim = claim;
     atomic_int *done = realloc(c->row_done, cap * sizeof *done);
     if (!done)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
     c->row_done = done;
-    struct sph_row_cost *cost = realloc(c->row_cost, cap * sizeof *cost);
-    if (!cost)
-        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
-    c->row_cost = cost;
     c->cap = cap;
     return SPH_OK;
 }
@@ -346,38 +342,11 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
     return SPH_OK;
 }
 
-/* costliest first; equal costs by row, so the order is the grid's alone */
-static int row_cmp(const void *a, const void *b)
+void cells_sweep_begin(struct sph_cells *c)
 {
-    const struct sph_row_cost *x = a, *y = b;
-    if (x->cost != y->cost)
-        return x->cost < y->cost ? 1 : -1;
-    return (x->row > y->row) - (x->row < y->row);
-}
-
-void cells_row_order(struct sph_cells *c)
-{
-    const int ncx = c->ncx, ncz = c->ncz;
-    const int *sf = c->start[KIND_FLUID], *sb = c->start[KIND_BOUNDARY];
-    struct sph_row_cost *rc = c->row_cost;
-    int n = 0;
-    for (int parity = 0; parity < 2; parity++) {
-        const int first = n;
-        for (int r = parity; r < ncz; r += 2) {
-            /* a row's pairs: its fluid particles with the fluid and
-             * boundary particles of this row and the next; its boundary
-             * particles with the fluid ones */
-            const int r1 = r + 1 < ncz ? r + 2 : r + 1;
-            const long nf = sf[(r + 1) * ncx] - sf[r * ncx];
-            const long nb = sb[(r + 1) * ncx] - sb[r * ncx];
-            const long f2 = sf[r1 * ncx] - sf[r * ncx], b2 = sb[r1 * ncx] - sb[r * ncx];
-            rc[n++] = (struct sph_row_cost){nf * (f2 + b2) + nb * f2, r};
-        }
-        qsort(rc + first, (size_t)(n - first), sizeof *rc, row_cmp);
-    }
-    for (int q = 0; q < n; q++) {
-        c->row_order[q] = rc[q].row;
-        atomic_init(&c->row_done[q], 0);
+    for (int r = 0; r < c->ncz; r++) {
+        atomic_init(&c->row_done[r], 0);
+        atomic_init(&c->row_claim[r], 0);
     }
 }
 
@@ -393,10 +362,9 @@ void cells_free(struct sph_cells *c)
     }
     free(c->cell_of);
     free(c->sort_count);
-    free(c->row_order);
     free(c->row_done);
+    free(c->row_claim);
     free(c->acc);
-    free(c->row_cost);
     free(c->sort_order);
     memset(c, 0, sizeof *c);
 }

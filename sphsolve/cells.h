@@ -20,12 +20,9 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err);
  * keeps the case order and this does nothing. */
 void cells_sort_fluid(struct sph_run *run);
 void cells_free(struct sph_cells *c);
-/* The default build's sweep order of the rows (run->cells.row_order): the
- * even rows, then the odd ones, each set costliest first by the particle
- * counts of the lists, so that the threads dealing them end together;
- * every row marked not yet swept (row_done). Rows of one parity share no
- * particle: the order changes no result. */
-void cells_row_order(struct sph_cells *c);
+/* Before a sweep of the default build: every row not yet claimed by a
+ * thread nor swept (row_claim, row_done: sweep.h). */
+void cells_sweep_begin(struct sph_cells *c);
 
 /* check_limits: particles outside the container are parked at
  * (xtrash, ztrash) with flag 0; the grid follows the fluid upward. Returns

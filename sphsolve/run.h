@@ -126,14 +126,10 @@ struct sph_cells {
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */
     int *sort_order;          /* and its new order of the slots (one per particle) */
-    int *row_order;           /* the sweep's rows, costliest first per parity (cap) */
     atomic_int *row_done;     /* 1 once the sweep has added all of a row's pairs (cap) */
+    atomic_int *row_claim;    /* 1 once a thread has taken the row in this sweep (cap) */
     int acc_width;            /* doubles per particle record of the force sums, 0: none */
     double *acc;              /* those records (pair/pair_records.h), one per particle */
-    struct sph_row_cost {
-        long cost;
-        int row;
-    } *row_cost;              /* scratch of cells_row_order (cap) */
     size_t list_cap[2];
 };
 

@@ -8,11 +8,13 @@
  * Two orders of the same visits:
  *  - legacy-exact builds run the rows one after the other, as the legacy
  *    does, so every sum is accumulated in the legacy's order;
- *  - the default build runs the even rows, then the odd rows, each set in
- *    parallel (OpenMP). A row writes only into itself and the row above, so
- *    rows of one parity never share a particle, and every particle receives
- *    its contributions in an order that does not depend on the number of
- *    threads: results are identical bit for bit for any thread count.
+ *  - the default build runs each row after the rows of the other parity
+ *    beside it (an odd row after the even rows below and above it), the
+ *    rows spread over the threads (OpenMP). A row writes only into itself
+ *    and the row above, so rows of one parity never share a particle, and
+ *    every particle receives its contributions in an order that does not
+ *    depend on the number of threads: results are identical bit for bit
+ *    for any thread count.
  *
  * Include this file after defining
  *   SWEEP_NAME   the function to define: void SWEEP_NAME(struct sph_run *, void *ctx)
@@ -46,7 +48,10 @@
  * particle receives its terms in sweep order whether its neighbour is local
  * or a ghost, and no physics term can tell the difference. */
 
+#include <sched.h>
+
 #include "cells.h"
+#include "parallel.h"
 #include "periodic.h"
 #include "run.h"
 
@@ -339,12 +344,26 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
 #ifdef SWEEP_STRIPS
 #ifndef SPH_SWEEP_WAIT_ROW
 #define SPH_SWEEP_WAIT_ROW
-/* until row r is marked done by the thread sweeping it */
+/* the row of entry e of a list (start: the cells' first entries), ncz
+ * past the end */
+static inline int sweep_row_of(const int *start, int ncx, int ncz, long e)
+{
+    int r = 0;
+    while (r < ncz && start[(r + 1) * ncx] <= e)
+        r++;
+    return r;
+}
+
+/* until row r is marked done by the thread sweeping it: spinning a
+ * while, then yielding the core (more threads than cores) */
 static inline void sweep_wait_row(atomic_int *done, int r)
 {
-    while (!atomic_load_explicit(&done[r], memory_order_acquire)) {
+    for (long spins = 0; !atomic_load_explicit(&done[r], memory_order_acquire); spins++) {
+        if (spins > 4000)
+            sched_yield();
 #if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();
+        else
+            __builtin_ia32_pause();
 #endif
     }
 }
@@ -443,7 +462,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
     SWEEP_DRAIN(run, ctx);
 #else
 #ifdef SWEEP_STRIPS
-    cells_row_order(&run->cells);
+    cells_sweep_begin(&run->cells);
 #endif
 #pragma omp parallel
     {
@@ -455,33 +474,61 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
 #ifdef SWEEP_STRIPS
-        /* The even rows, then the odd rows, handed out to the threads row
-         * by row in that order (rows differ widely in cost, and the flow
-         * moves: dealing them dynamically, costliest first, balances best:
-         * cells_row_order). Rows of one parity never write the same
-         * particle, and an odd row starts only once the even rows beside
-         * it (the only rows that write into its particles or it into
-         * theirs) are done, so every particle receives its terms in an
-         * order fixed by the grid alone (the even row's first): the same
-         * for any number of threads. Waiting for those two rows instead of
-         * for all even rows spares the barrier; no even row waits, and
-         * the rows are dealt in order (monotonic), so the wait ends. */
-        (void)nct;
-        const int *order = run->cells.row_order;
-        atomic_int *done = run->cells.row_done;
-#pragma omp for schedule(monotonic : dynamic, 1) nowait
-        for (int q = 0; q < ncz; q++) {
-            const int r = order[q];
-            if (r & 1) {
-                sweep_wait_row(done, r - 1);
-                if (r + 1 < ncz)
-                    sweep_wait_row(done, r + 1);
-            }
-            SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, r);
-            /* the row's sums complete before it is marked done */
-            SWEEP_DRAIN(run, tctx);
-            atomic_store_explicit(&done[r], 1, memory_order_release);
+        /* Rows of one parity never write the same particle, and an odd
+         * row starts only once the even rows beside it (the only rows that
+         * write into its particles or it into theirs) are done, so every
+         * particle receives its terms in an order fixed by the grid alone
+         * (the even row's first), whichever thread sweeps a row: the same
+         * for any number of threads. Waiting for those two rows, not for
+         * all even rows, spares a barrier. */
+        atomic_int *done = run->cells.row_done, *claim = run->cells.row_claim;
+        const int nthr = sph_thread_count(), me = sph_thread_num();
+        /* this thread's rows: those of its share of the fluid list, the
+         * share the particle loops' static split gives it (the fluid is
+         * stored in cell order), so that the particles stay in its cache */
+        const int *sf = run->cells.start[KIND_FLUID], ncx = run->cells.ncx;
+        const long nf = sf[nct];
+        const int lo = me == 0 ? 0 : sweep_row_of(sf, ncx, ncz, nf * me / nthr);
+        const int hi = me + 1 == nthr ? ncz : sweep_row_of(sf, ncx, ncz, nf * (me + 1) / nthr);
+        const int top = hi - 1;
+#define SWEEP_ONE_ROW(r)                                                                          \
+    do {                                                                                          \
+        if (!atomic_exchange_explicit(&claim[r], 1, memory_order_relaxed)) {                      \
+            if ((r) & 1) {                                                                        \
+                sweep_wait_row(done, (r) - 1);                                                    \
+                if ((r) + 1 < ncz)                                                                \
+                    sweep_wait_row(done, (r) + 1);                                                \
+            }                                                                                     \
+            SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, r);                                         \
+            /* the row's sums complete before it is marked done */                               \
+            SWEEP_DRAIN(run, tctx);                                                               \
+            atomic_store_explicit(&done[r], 1, memory_order_release);                             \
+        }                                                                                         \
+    } while (0)
+        /* Each row is swept by the thread that claims it: first this
+         * thread's even rows (its range's edges first: the neighbours'
+         * odd rows wait for them), then any even row still unclaimed
+         * (from the top: balance), then the same for the odd rows (the
+         * edges last: they wait for the neighbours' even rows). A thread
+         * reaches the odd rows only once every even row is claimed, and
+         * an even row never waits, so every wait ends. */
+        for (int parity = 0; parity < 2; parity++) {
+            if (parity == 0 && lo < hi && !(lo & 1))
+                SWEEP_ONE_ROW(lo);
+            if (parity == 0 && top > lo && !(top & 1))
+                SWEEP_ONE_ROW(top);
+            for (int r = lo + ((lo & 1) != parity); r < hi; r += 2)
+                if (r != lo && r != top)
+                    SWEEP_ONE_ROW(r);
+            if (parity == 1 && lo < hi && (lo & 1))
+                SWEEP_ONE_ROW(lo);
+            if (parity == 1 && top > lo && (top & 1))
+                SWEEP_ONE_ROW(top);
+            for (int r = ncz - 1 - ((ncz - 1) & 1) + parity; r >= 0; r -= 2)
+                if (r < ncz)
+                    SWEEP_ONE_ROW(r);
         }
+#undef SWEEP_ONE_ROW
 #else
         for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
             /* each phase's sums are complete (batches drained) before the
