@@ -8,14 +8,32 @@ sph_real timestep_variable(struct sph_run *run)
     long i_fa = -1;
     size_t first = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? (size_t)k->nstart - 1
                                                                  : (size_t)k->nb;
-    for (size_t i = first; i < p->n; i++) {
-        sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]);
-        if (fa >= fa_max) { /* ties go to the last particle */
-            i_fa = (long)i;
-            fa_max = fa;
+    /* in parallel, each thread over the particles of the static split
+     * (those in its cache), then the threads' maxima merged: the largest
+     * |a|, ties to the last particle, as a serial pass finds it */
+#pragma omp parallel
+    {
+        sph_real my_fa = -1000, my_cs = -1000;
+        long my_i = -1;
+#pragma omp for schedule(static) nowait
+        for (size_t i = first; i < p->n; i++) {
+            sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]);
+            if (fa >= my_fa) { /* ties go to the last particle */
+                my_i = (long)i;
+                my_fa = fa;
+            }
+            if (p->cs[i] >= my_cs)
+                my_cs = p->cs[i];
         }
-        if (p->cs[i] >= cs_max)
-            cs_max = p->cs[i];
+#pragma omp critical
+        {
+            if (my_i >= 0 && (i_fa < 0 || my_fa > fa_max || (my_fa == fa_max && my_i > i_fa))) {
+                i_fa = my_i;
+                fa_max = my_fa;
+            }
+            if (my_cs >= cs_max)
+                cs_max = my_cs;
+        }
     }
     sph_real fa_sqrt;
     if (i_fa >= 0) {
