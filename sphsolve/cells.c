@@ -252,7 +252,9 @@ static void build_kind(struct sph_cells *c, const struct sph_particles *p, int k
         in_order &= list[e] == (int)i0 + e;
     c->in_order[kind] = in_order;
     sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
-    SPH_PARALLEL_FOR
+    /* a short list (a moving object's) costs less copied by one thread
+     * than the start of a parallel loop */
+#pragma omp parallel for schedule(static) if (start[c->nct] > 2048)
     for (int e = 0; e < start[c->nct]; e++) {
         cx[e] = p->x[list[e]];
         cz[e] = p->z[list[e]];

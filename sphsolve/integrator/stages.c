@@ -56,17 +56,20 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
     /* Each fluid particle's updates depend on itself only, and the
      * boundary updates (boundary_stage) on boundary particles only: one
      * pass over the fluid, in the order of the legacy's separate loops. */
-    SPH_PARALLEL_FOR
-    for (size_t i = first; i < nb; i++)
-        stage_save(p, i);
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        stage_save(p, i);
-        p->rho[i] = stage_half_rho(p, i, dt, dt2);
-        p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = stage_half_te(p, i, dt, dt2);
-        eos_particle(run, i);
-        stage_half_motion(run, i, dt2);
+#pragma omp parallel
+    {
+#pragma omp for schedule(static) nowait
+        for (size_t i = first; i < nb; i++)
+            stage_save(p, i);
+#pragma omp for schedule(static)
+        for (size_t i = nb; i < n; i++) {
+            stage_save(p, i);
+            p->rho[i] = stage_half_rho(p, i, dt, dt2);
+            p->pvol[i] = p->m[i] / p->rho[i];
+            p->te[i] = stage_half_te(p, i, dt, dt2);
+            eos_particle(run, i);
+            stage_half_motion(run, i, dt2);
+        }
     }
     boundary_stage(run, &stage_rule_predict, dt, dt2);
     return SPH_OK;

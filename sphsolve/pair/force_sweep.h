@@ -50,12 +50,11 @@ static void FORCE_FN(views)(struct sph_run *run)
     const struct sph_particles *p = &run->p;
     struct sph_cells *c = &run->cells;
     PAIR_WHEN_DECLARE(run);
+    int copies[2] = {0, 0};
     for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
-        const int *list = c->list[kind];
         const int first = kind == KIND_BOUNDARY ? 0 : run->par.nb;
         /* a list in storage order reads the particle arrays; the rest
          * (and every field of a list out of order) is copied */
-        int copies = 0;
         for (int f = 0; f < VIEW_FIELDS; f++)
             c->view[kind][f] = c->view_buf[kind][f];
 #define FORCE_VIEW_ALIAS(a, name, vw, how, when)                                                \
@@ -63,15 +62,22 @@ static void FORCE_FN(views)(struct sph_run *run)
         if (c->in_order[kind] && VIEW_ARRAY_##vw(p))                                            \
             c->view[kind][VIEW_##vw] = pair_view_at(VIEW_ARRAY_##vw(p), first);               \
         else                                                                                      \
-            copies = 1;                                                                           \
+            copies[kind] = 1;                                                                     \
     }
         FORCE_INPUTS(FORCE_VIEW_ALIAS, _)
 #undef FORCE_VIEW_ALIAS
-        if (!copies)
+    }
+    if (!copies[KIND_BOUNDARY] && !copies[KIND_FLUID])
+        return;
+    /* both kinds' copies in one parallel region */
+#pragma omp parallel
+    for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
+        if (!copies[kind])
             continue;
+        const int *list = c->list[kind];
         sph_real *const *v = c->view_buf[kind];
         const int aliased = c->in_order[kind];
-        SPH_PARALLEL_FOR
+#pragma omp for schedule(static) nowait
         for (int e = 0; e < c->start[kind][c->nct]; e++) {
             const int j = list[e];
             (void)j;
