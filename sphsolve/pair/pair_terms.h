@@ -147,10 +147,10 @@ enum {
  * Legacy-exact builds add each term on its own (its own rounded addition,
  * as the legacy). The default build first adds each term to the term
  * `into` of its accumulator (((P + S) + V) for the accelerations: the
- * terms pass as it writes them, PAIR_PUT_I below; pair_fold_batch for
- * terms written afterwards), so every accumulator takes one addition per
- * pair and the in-order pass is one vector addition per particle
- * (pair_records.h). A term's signs are those of its `into`. */
+ * terms pass as it writes them, PAIR_PUT_I below; the repulsive walls
+ * write the folded values themselves), so every accumulator takes one
+ * addition per pair and the in-order pass is one vector addition per
+ * particle (pair_records.h). A term's signs are those of its `into`. */
 #define PAIR_TERM_LIST(X)                                                                         \
     X(AX_P, ax, -, +, BASE, AX_P) /* m_other (P_i/rho_i^2 + P_j/rho_j^2 [+ tensile]) grad W */    \
     X(AZ_P, az, -, +, BASE, AZ_P)                                                                 \
@@ -236,21 +236,6 @@ SPH_PAIR_FN void pair_acc_add_j(struct pair_acc *a, const sph_real *tj, int stri
         a->acc = a->acc sj tj[TERM_##name * stride];
     PAIR_TERM_LIST(PAIR_ADD_J)
 #undef PAIR_ADD_J
-}
-
-/* The default build's folding of the terms of pairs [0, n) of the term
- * rows t[TERM_* x ld] (a batch's ti or tj, or one pair's column): each
- * term added to its `into`, in list order */
-static inline void pair_fold_batch(sph_real *t, int ld, int n, unsigned groups)
-{
-#define PAIR_FOLD(name, acc, si, sj, group, into)                                                 \
-    if ((groups & PAIR_GROUP_##group) && TERM_##into != TERM_##name) {                            \
-        sph_real *restrict d_ = t + TERM_##into * ld;                                             \
-        const sph_real *restrict s_ = t + TERM_##name * ld;                                       \
-        _Pragma("omp simd") for (int q = 0; q < n; q++) d_[q] += s_[q];                           \
-    }
-    PAIR_TERM_LIST(PAIR_FOLD)
-#undef PAIR_FOLD
 }
 
 /* A pair's geometry: separation r_ij = r_i - r_j, r^2, W and grad_i W as
