@@ -70,10 +70,11 @@ SPH_PAIR_FN void monaghan_force(const struct sph_params *k, const struct monagha
                                  : k->h * R(1.0e-3) * k->one_over_2h;
     const int reach = q < R(1.0) && psi > 0 && r_fabs(xi) < delta;
     const sph_real un = dux * b->xn + duz * b->zn;
-    const sph_real app =
-        un > 0 ? (R(0.01) * cs_f * cs_f * k->one_over_beta_coef2 - cs_f * un * k->one_over_beta_coef) *
-                     k->one_over_h
-               : R(0.01) * (cs_f * cs_f * k->one_over_beta_coef2) * k->one_over_h;
+    const sph_real app_out =
+        (R(0.01) * cs_f * cs_f * k->one_over_beta_coef2 - cs_f * un * k->one_over_beta_coef) *
+        k->one_over_h;
+    const sph_real app_in = R(0.01) * (cs_f * cs_f * k->one_over_beta_coef2) * k->one_over_h;
+    const sph_real app = un > 0 ? app_out : app_in;
     const sph_pos depth = R(1.0) - b->z / k->h_swl;
     const sph_real eps_d = (sph_real)(depth < 0 ? -depth : depth);
     const sph_real dyn = (b->u * b->u + b->w * b->w) / (R(2.0) * r_fabs(k->grz) * k->h_swl);

@@ -50,7 +50,8 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         const int i = b->i[q], j = b->j[q];
         if (i >= nb && j >= nb)
             continue;
-        struct pair_io c = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q], SPH_BATCH_LD, SPH_BATCH_LD, 0};
+        struct pair_io c = {&b->in[0][q], &b->ti[0][q], &b->tj[0][q],
+                            SPH_BATCH_LD,  SPH_BATCH_LD, 0};
         for (int t = 0; t < PAIR_TERMS; t++)
             c.ti[t * c.tstride] = c.tj[t * c.tstride] = R(0.0);
         const sph_pos drx = b->drx[q], drz = b->drz[q];
@@ -106,7 +107,8 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         struct monaghan_wall w;
         pair_wall_of(run, wb, &w);
         sph_real fx, fz;
-        monaghan_force(k, &w, sg * drx, sg * drz, sg * dux, sg * duz, p->cs[wf], p->z[wf], &fx, &fz);
+        monaghan_force(k, &w, sg * drx, sg * drz, sg * dux, sg * duz, p->cs[wf], p->z[wf], &fx,
+                       &fz);
         const sph_real temp = (sph_real)(p->pvol[wf] * k->visc_wall * (rgrad / (rr2 + k->eta2)));
         /* i's terms subtract, j's add (pair_terms.h) */
         const sph_real px = jb ? -fx : fx, pz = jb ? -fz : fz;
@@ -115,7 +117,9 @@ static inline void pair_repulsive_walls(const struct sph_run *run, struct pair_b
         const sph_real az = sps ? (pz + R(0.0)) + vz : pz + vz;
 #define PAIR_WALL_ROW(name, acc, si, sj, group, into)                                             \
     if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name) {                            \
-        const sph_real v_ = TERM_##name == TERM_AX_P ? ax : TERM_##name == TERM_AZ_P ? az : R(0.0); \
+        const sph_real v_ = TERM_##name == TERM_AX_P   ? ax                                       \
+                            : TERM_##name == TERM_AZ_P ? az                                       \
+                                                       : R(0.0);                                  \
         b->ti[TERM_##name][q] = jb ? v_ : R(0.0);                                                 \
         b->tj[TERM_##name][q] = jb ? R(0.0) : v_;                                                 \
     }

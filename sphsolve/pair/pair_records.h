@@ -7,10 +7,11 @@
  * one record per pair and side (the terms along it, in the lanes of the
  * sums: the transposition of each block of eight pairs, in registers),
  * with the signs applied, and adds a pair's record to each particle's
- * record with one vector addition. Every lane is the same rounded addition, of the
- * same terms in the same order, as folded pair_acc_add_i/_j (x - y is
- * x + (-y) in IEEE arithmetic, zeros included): the result does not
- * change, only the number of loads and stores.
+ * record with one vector addition. Every lane is the same rounded
+ * addition, of the same terms in the same order, as folded
+ * pair_acc_add_i/_j (x - y is x + (-y) in IEEE arithmetic, zeros
+ * included): the result does not change, only the number of loads and
+ * stores.
  *
  * Lanes, in PAIR_TERM_LIST order of the terms the others fold into:
  * ax, az, ate, ar, ux, wx (the basic scheme: one 8-lane record per
@@ -34,9 +35,9 @@
 /* the width of a particle's record (doubles) */
 static inline int pair_record_width(unsigned groups) { return groups & PAIR_GROUP_GRAD ? 16 : 8; }
 
-/* The lanes of a group set: for each, the term row it takes (lanes past
- * the terms: other rows, used as storage only), i's and j's sign, and the
- * particle array of its sum; n: the number of lanes with a term. */
+/* The lanes of a group set: for each, the term row it takes, i's and j's
+ * sign, and the particle array of its sum; n: the number of lanes with a
+ * term (the lanes past them hold zeros). */
 struct pair_lanes {
     int n;
     int row[16];
@@ -46,30 +47,23 @@ struct pair_lanes {
 
 static inline void pair_lanes_of(struct sph_particles *p, unsigned groups, struct pair_lanes *l)
 {
-    int n = 0, used[PAIR_TERMS] = {0};
+    int n = 0;
 #define PAIR_LANE(name, acc, si_, sj_, group, into)                                              \
     if ((groups & PAIR_GROUP_##group) && TERM_##into == TERM_##name) {                            \
         l->row[n] = TERM_##name;                                                                  \
         l->si[n] = si_ 1.0;                                                                       \
         l->sj[n] = sj_ 1.0;                                                                       \
         l->field[n] = p ? p->acc : NULL;                                                          \
-        used[TERM_##name] = 1;                                                                    \
         n++;                                                                                      \
     }
     PAIR_TERM_LIST(PAIR_LANE)
 #undef PAIR_LANE
     l->n = n;
-    /* storage rows for the lanes without a term, so that each block of
-     * eight pairs has eight rows (ten with the gradients) to hold its
-     * records */
-    const int rows = groups & PAIR_GROUP_GRAD ? 10 : 8;
-    for (int t = 0, k = n; k < rows && t < PAIR_TERMS; t++)
-        if (!used[t]) {
-            l->row[k] = t;
-            l->si[k] = l->sj[k] = 0;
-            l->field[k] = NULL;
-            k++;
-        }
+    for (int k = n; k < 16; k++) {
+        l->row[k] = 0; /* never read: pair_row8 gives zeros past n */
+        l->si[k] = l->sj[k] = 0;
+        l->field[k] = NULL;
+    }
 }
 
 static inline __m512d pair_row8(const sph_real *row, int q0, int lane, const struct pair_lanes *l,

@@ -217,7 +217,8 @@ static inline void pair_acc_store(struct sph_particles *p, int i, const struct p
 }
 
 /* the terms of one pair added to i's sums (ti) or j's (tj): each term on
- * its own, or (folded) only the terms the others went into; folded and groups are constants where it is inlined */
+ * its own, or (folded) only the terms the others went into; folded and
+ * groups are constants where it is inlined */
 SPH_PAIR_FN void pair_acc_add_i(struct pair_acc *a, const sph_real *ti, int stride,
                                 unsigned groups, int folded)
 {
