@@ -50,6 +50,12 @@ static enum sph_status ensure_cells(struct sph_cells *c, struct sph_err *err)
     if (!count)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
     c->sort_count = count;
+    /* the counts of each thread the lists are built with (build_kind) */
+    c->count_threads = sph_threads();
+    int *tc = realloc(c->thread_count, (size_t)c->count_threads * (cap + 1) * sizeof *tc);
+    if (!tc)
+        return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
+    c->thread_count = tc;
     atomic_int *claim = realloc(c->row_claim, cap * sizeof *claim);
     if (!claim)
         return sph_fail(err, SPH_EFAIL, "out of memory for %d cells", c->nct);
@@ -205,10 +211,13 @@ enum sph_status cells_setup(struct sph_run *run, struct sph_err *err)
     c->acc_width = interaction_record_width(run);
     if (!st && c->acc_width) {
         free(c->acc);
-        c->acc = aligned_alloc(64, ((n ? n : 1) * (size_t)c->acc_width * sizeof *c->acc + 63) /
-                                       64 * 64);
+        const size_t bytes =
+            ((n ? n : 1) * (size_t)c->acc_width * sizeof *c->acc + 63) / 64 * 64;
+        c->acc = aligned_alloc(64, bytes);
         if (!c->acc)
             st = sph_fail(err, SPH_EFAIL, "out of memory for the force sums of %zu particles", n);
+        else /* zero before the first sweep; each unpack leaves them so */
+            memset(c->acc, 0, bytes);
     }
     if (!st)
         st = ensure_list(c, KIND_BOUNDARY, nb, err);
@@ -224,41 +233,74 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
 }
 
 /* Counting sort of particles [i0, i1) into the lists of one kind; the
- * order inside a cell is ascending particle index, as the legacy lists. */
-static void build_kind(struct sph_cells *c, const struct sph_particles *p, int kind, size_t i0,
-                       size_t i1)
+ * order inside a cell is ascending particle index, as the legacy lists.
+ * With bin, the particles' cells first (cell_of: -1 for those out of
+ * play); returns the first binned particle outside the grid, i1 if none
+ * (the lists are then not usable). In parallel: each thread counts its
+ * particles (its static share: the particle loops') per cell, one thread
+ * turns the counts into each thread's first entry per cell (a thread's
+ * particles after those of the threads before it: the serial order), and
+ * each thread places its particles and their positions. */
+static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, int bin)
 {
-    int *start = c->start[kind];
-    memset(start, 0, ((size_t)c->nct + 1) * sizeof *start);
-    for (size_t i = i0; i < i1; i++)
-        if (c->cell_of[i] >= 0)
-            start[c->cell_of[i] + 1]++;
-    for (int cc = 0; cc < c->nct; cc++)
-        start[cc + 1] += start[cc];
-    /* fill, using start[] shifted by one as the insertion cursor */
-    int *list = c->list[kind];
-    for (size_t i = i0; i < i1; i++) {
-        int cc = c->cell_of[i];
-        if (cc >= 0)
-            list[start[cc]++] = (int)i;
-    }
-    for (int cc = c->nct; cc > 0; cc--)
-        start[cc] = start[cc - 1];
-    start[0] = 0;
-    /* in storage order (the default build sorts the fluid by cell between
-     * steps): the search may then read the particle arrays themselves */
-    int in_order = 1;
-    for (int e = 0; e < start[c->nct]; e++)
-        in_order &= list[e] == (int)i0 + e;
-    c->in_order[kind] = in_order;
+    struct sph_cells *c = &run->cells;
+    const struct sph_particles *p = &run->p;
+    int *start = c->start[kind], *list = c->list[kind], *cell_of = c->cell_of;
     sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
-    /* a short list (a moving object's) costs less copied by one thread
-     * than the start of a parallel loop */
-#pragma omp parallel for schedule(static) if (start[c->nct] > 2048)
-    for (int e = 0; e < start[c->nct]; e++) {
-        cx[e] = p->x[list[e]];
-        cz[e] = p->z[list[e]];
+    const int nct = c->nct;
+    const size_t stride = c->cap + 1;
+    int in_order = 1;
+    size_t outside = i1;
+    /* a short list (a moving object's) costs less sorted by one thread
+     * than the start of a parallel region */
+#pragma omp parallel num_threads(c->count_threads) if (i1 - i0 > 2048)                          \
+    reduction(& : in_order) reduction(min : outside)
+    {
+        const int nthr = sph_thread_count();
+        int *count = c->thread_count + (size_t)sph_thread_num() * stride;
+        size_t a, b;
+        sph_static_share(i0, i1, &a, &b);
+        memset(count, 0, (size_t)nct * sizeof *count);
+        for (size_t i = a; i < b; i++) {
+            if (bin) {
+                cell_of[i] = p->flag[i] ? cell_of_particle(run, i) : -1;
+                if (p->flag[i] && cell_of[i] < 0 && i < outside)
+                    outside = i;
+            }
+            if (cell_of[i] >= 0)
+                count[cell_of[i]]++;
+        }
+#pragma omp barrier
+#pragma omp single
+        {
+            int e = 0;
+            for (int cc = 0; cc < nct; cc++) {
+                start[cc] = e;
+                for (int t = 0; t < nthr; t++) {
+                    int *ct = c->thread_count + (size_t)t * stride + cc;
+                    const int m = *ct;
+                    *ct = e;
+                    e += m;
+                }
+            }
+            start[nct] = e;
+        }
+        /* in storage order (the default build sorts the fluid by cell
+         * between steps): the search may then read the particle arrays
+         * themselves */
+        for (size_t i = a; i < b; i++) {
+            const int cc = cell_of[i];
+            if (cc < 0)
+                continue;
+            const int e = count[cc]++;
+            list[e] = (int)i;
+            cx[e] = p->x[i];
+            cz[e] = p->z[i];
+            in_order &= (size_t)e == i - i0;
+        }
     }
+    c->in_order[kind] = in_order;
+    return outside;
 }
 
 #if !SPH_LEGACY_EXACT
@@ -292,7 +334,7 @@ void cells_sort_fluid(struct sph_run *run)
     (void)run;
 #else
     sort_range(run, (size_t)run->par.nb, run->p.n);
-    build_kind(&run->cells, &run->p, KIND_FLUID, (size_t)run->par.nb, run->p.n);
+    build_kind(run, KIND_FLUID, (size_t)run->par.nb, run->p.n, 0);
 #endif
 }
 
@@ -310,22 +352,13 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
         return st;
     const size_t n = run->p.n, nb = (size_t)k->nb, nbf = (size_t)k->nbf;
     /* the first particle (in storage order) outside the grid, if any */
-    size_t outside = n;
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(min : outside)
-#endif
-    for (size_t i = nb; i < n; i++) {
-        c->cell_of[i] = run->p.flag[i] ? cell_of_particle(run, i) : -1;
-        if (run->p.flag[i] && c->cell_of[i] < 0 && i < outside)
-            outside = i;
-    }
+    const size_t outside = build_kind(run, KIND_FLUID, nb, n, 1);
     if (outside < n)
         return sph_fail(err, SPH_EFAIL,
                         "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
                         "cell grid",
                         run->itime + 1, (double)run->time, (size_t)run->p.id[outside] + 1,
                         (double)run->p.x[outside], (double)run->p.z[outside]);
-    build_kind(c, &run->p, KIND_FLUID, nb, n);
     /* fixed boundaries keep their lists while the grid keeps its size */
     if (!run->moving_objects && c->boundary_nct == c->nct)
         return SPH_OK;
@@ -340,7 +373,7 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
                             run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
                             (double)run->p.x[i], (double)run->p.z[i]);
     }
-    build_kind(c, &run->p, KIND_BOUNDARY, 0, nb);
+    build_kind(run, KIND_BOUNDARY, 0, nb, 0);
     return SPH_OK;
 }
 
@@ -364,6 +397,7 @@ void cells_free(struct sph_cells *c)
     }
     free(c->cell_of);
     free(c->sort_count);
+    free(c->thread_count);
     free(c->row_done);
     free(c->row_claim);
     free(c->acc);

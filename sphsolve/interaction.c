@@ -33,57 +33,73 @@ struct force_ctx {
 #undef FORCE_TERMS
 #undef FORCE_WALLS
 
-void interaction_forces(struct sph_run *run)
+/* p/rho^2 of particles [a, b); in the non-record builds also the sums
+ * zeroed (the records are zeroed as they are read: pair_records.h) */
+static void interaction_begin(struct sph_particles *p, size_t a, size_t b)
 {
-    struct sph_particles *p = &run->p;
-    const size_t n = p->n;
-    /* every particle: with repulsive boundaries the boundary particles'
-     * sums are not used, but their pairs' vectorised terms read them */
-#if SPH_PAIR_RECORDS
-    const int width = run->cells.acc_width;
-    double *acc = run->cells.acc;
-    SPH_PARALLEL_FOR
-    for (size_t i = 0; i < n; i++) {
+    for (size_t i = a; i < b; i++) {
         p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
-        for (int a = 0; a < width; a++)
-            acc[i * (size_t)width + (size_t)a] = 0;
-    }
-#else
-    SPH_PARALLEL_FOR
-    for (size_t i = 0; i < n; i++) {
-        p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
+#if !SPH_PAIR_RECORDS
         p->ax[i] = p->az[i] = p->ar[i] = 0;
         p->ux[i] = p->wx[i] = 0;
         p->ate[i] = 0;
-    }
-    if (p->dudx) {
-        SPH_PARALLEL_FOR
-        for (size_t i = 0; i < n; i++)
+        if (p->dudx)
             p->dudx[i] = p->dudz[i] = p->dwdx[i] = p->dwdz[i] = 0;
-    }
 #endif
+    }
+}
+
+void interaction_forces(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
     ctx.batch.given_dr = 0;
+    /* One region before the sweep: every particle's p/rho^2 (with
+     * repulsive boundaries the boundary particles' sums are not used, but
+     * their pairs' vectorised terms read them), the boundary and the fluid
+     * each in the static split of the particle loops, then, once all are
+     * done, the copies the search reads. */
 #define FORCE_RUN(NAME, name)                                                                     \
-    force_views_##name(run);                                                                      \
-    force_sweep_##name(run, &ctx);
+    {                                                                                             \
+        const int copies = force_views_plan_##name(run);                                          \
+        _Pragma("omp parallel")                                                                   \
+        {                                                                                         \
+            size_t a, b;                                                                          \
+            sph_static_share(0, nb, &a, &b);                                                      \
+            interaction_begin(p, a, b);                                                           \
+            sph_static_share(nb, n, &a, &b);                                                      \
+            interaction_begin(p, a, b);                                                           \
+            if (copies) {                                                                         \
+                _Pragma("omp barrier")                                                            \
+                force_views_copy_##name(run);                                                     \
+            }                                                                                     \
+        }                                                                                         \
+        force_sweep_##name(run, &ctx);                                                            \
+    }
     switch (SPH_OPT(run, boundary)) {
         SPH_BOUNDARY_LIST(SPH_OPTION_CASE, FORCE_RUN)
     }
 #undef FORCE_RUN
     run->visc_dt = ctx.visc_dt;
 #if SPH_PAIR_RECORDS
-    /* the records' sums into the particle arrays */
+    /* the records' sums into the particle arrays, each thread its
+     * particles of the static split; the records are left zeroed for the
+     * next sweep */
     struct pair_lanes l;
     pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
-    /* in blocks of 64 particles, so that no two threads write into one
-     * cache line of an array */
-    const size_t blocks = (n + 63) / 64;
-    SPH_PARALLEL_FOR
-    for (size_t blk = 0; blk < blocks; blk++)
-        pair_records_unpack(acc, width, blk * 64, blk * 64 + 64 < n ? blk * 64 + 64 : n, &l);
+    const int width = run->cells.acc_width;
+    double *acc = run->cells.acc;
+#pragma omp parallel
+    {
+        size_t a, b;
+        sph_static_share(0, nb, &a, &b);
+        pair_records_unpack(acc, width, a, b, &l);
+        sph_static_share(nb, n, &a, &b);
+        pair_records_unpack(acc, width, a, b, &l);
+    }
 #endif
 }
 

@@ -114,6 +114,10 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
         return bad_real(x, "rho0", "a density > 0", d->rho0, err);
     if (!positive(d->B))
         return bad_real(x, "B", "a Tait constant > 0", d->B, err);
+    /* the Tait exponent is taken to the nearest integer (eos_tait.h) */
+    if (!isfinite(d->gamma) || fabs(d->gamma) >= 63.5)
+        return bad_real(x, "gamma", "an equation-of-state exponent between -63 and 63", d->gamma,
+                        err);
     if (!isfinite(d->viscos_val) || d->viscos_val < 0)
         return bad_real(x, "viscos_val", "a viscosity >= 0", d->viscos_val, err);
     if (!isfinite(d->trec_ini) || !isfinite(d->dtrec_det) || !isfinite(d->t_sta_det) ||

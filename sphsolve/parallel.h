@@ -6,6 +6,8 @@
 #ifndef SPH_PARALLEL_H
 #define SPH_PARALLEL_H
 
+#include <stddef.h>
+
 #if defined(_OPENMP)
 #include <omp.h>
 #define SPH_PARALLEL_FOR _Pragma("omp parallel for schedule(static)")
@@ -21,5 +23,17 @@ static inline void sph_set_threads(int n) { (void)n; }
 static inline int sph_thread_count(void) { return 1; }
 static inline int sph_thread_num(void) { return 0; }
 #endif
+
+/* Inside a parallel region: this thread's part [*a, *b) of [lo, hi) in the
+ * split of schedule(static) (the first hi - lo mod T threads one more),
+ * for loops that must touch the same particles as the static loops, and
+ * so stay in the same thread's cache. */
+static inline void sph_static_share(size_t lo, size_t hi, size_t *a, size_t *b)
+{
+    const size_t nt = (size_t)sph_thread_count(), t = (size_t)sph_thread_num();
+    const size_t m = hi - lo, q = m / nt, r = m % nt;
+    *a = lo + t * q + (t < r ? t : r);
+    *b = *a + q + (t < r);
+}
 
 #endif

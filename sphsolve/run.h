@@ -126,6 +126,8 @@ struct sph_cells {
     int *cell_of;             /* scratch: cell of each particle, -1 when not binned */
     int *sort_count;          /* the counting sort's per-cell counts (cap + 2) */
     int *sort_order;          /* and its new order of the slots (one per particle) */
+    int count_threads;        /* threads that build the lists, at most */
+    int *thread_count;        /* their per-cell counts (count_threads x (cap + 1)) */
     atomic_int *row_done;     /* 1 once the sweep has added all of a row's pairs (cap) */
     atomic_int *row_claim;    /* 1 once a thread has taken the row in this sweep (cap) */
     int acc_width;            /* doubles per particle record of the force sums, 0: none */

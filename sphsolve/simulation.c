@@ -11,16 +11,32 @@
 #include "report.h"
 #include "resume.h"
 
+static int unsound(const struct sph_particles *p, size_t i)
+{
+    return !(p->rho[i] > 0) || !isfinite(p->rho[i]) || !isfinite(p->x[i]) ||
+           !isfinite(p->z[i]) || !isfinite(p->u[i]) || !isfinite(p->w[i]);
+}
+
 /* The first particle whose state is not finite, or whose density is not
- * positive; -1 when all are sound. */
+ * positive; -1 when all are sound. In the static split of the particle
+ * loops, so that each thread reads the particles in its cache. */
 static long first_unsound(const struct sph_run *run)
 {
     const struct sph_particles *p = &run->p;
-    for (size_t i = 0; i < p->n; i++)
-        if (!(p->rho[i] > 0) || !isfinite(p->rho[i]) || !isfinite(p->x[i]) ||
-            !isfinite(p->z[i]) || !isfinite(p->u[i]) || !isfinite(p->w[i]))
-            return (long)i;
-    return -1;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
+    size_t first = n;
+#pragma omp parallel reduction(min : first)
+    {
+#pragma omp for schedule(static) nowait
+        for (size_t i = 0; i < nb; i++)
+            if (i < first && unsound(p, i))
+                first = i;
+#pragma omp for schedule(static) nowait
+        for (size_t i = nb; i < n; i++)
+            if (i < first && unsound(p, i))
+                first = i;
+    }
+    return first < n ? (long)first : -1;
 }
 
 /* Writes the state at the start of the failed step (the integrator keeps

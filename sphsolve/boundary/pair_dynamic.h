@@ -19,7 +19,7 @@
     X(a, DUX, U, SUB, 1)                                                                          \
     X(a, DUZ, W, SUB, 1)                                                                          \
     X(a, RHO_SUM, RHO, ADD, 1)                                                                    \
-    X(a, CS_SUM, CS, ADD, 1)                                                                      \
+    X(a, CS_SUM, CS, ADD, sound)                                                                  \
     X(a, PR_SUM, PR, ADD, 1)                                                                      \
     X(a, TENSILE, TR, ADD, tensile)                                                               \
     X(a, MI, M, I, 1)                                                                             \

@@ -23,6 +23,22 @@ static inline void eos_eval(const struct sph_run *run, sph_real rho, sph_real te
     eos_tait(&run->par, rho, te, p, cs);
 }
 
+/* p and c of particles [lo, hi): the equation of state chosen once, the
+ * loop over the particles vectorised (the same operations per particle as
+ * eos_particle) */
+static inline void eos_range(struct sph_run *run, size_t lo, size_t hi)
+{
+    struct sph_particles *p = &run->p;
+    const struct sph_params *k = &run->par;
+#define EOS_RANGE(NAME, name)                                                                     \
+    _Pragma("omp simd") for (size_t i = lo; i < hi; i++)                                          \
+        eos_##name(k, p->rho[i], p->te[i], &p->p[i], &p->cs[i]);
+    switch (SPH_OPT(run, eos)) {
+        SPH_EOS_LIST(SPH_OPTION_CASE, EOS_RANGE)
+    }
+#undef EOS_RANGE
+}
+
 /* Refreshes p and c of particle i from its density and thermal energy. */
 static inline void eos_particle(struct sph_run *run, size_t i)
 {

@@ -6,15 +6,18 @@
 #include "../run.h"
 
 /* x^n by binary powering, as the legacy's integer power (libgcc __powisf2)
- * computes it: the operation order decides the last bit. */
+ * computes it: the operation order decides the last bit. The exponent's
+ * bits one after the other up to bit 5 (INDAT refuses |gamma| of 64 and
+ * more: load.c), without a loop or a branch, so that a loop over the
+ * particles vectorises; the squarings past the highest bit never reach y,
+ * so the result is the loop's. */
 static inline sph_real powi_legacy(sph_real x, int n)
 {
-    unsigned m = n < 0 ? 0u - (unsigned)n : (unsigned)n;
-    sph_real y = (m % 2) ? x : R(1.0);
-    while (m >>= 1) {
+    const unsigned m = n < 0 ? 0u - (unsigned)n : (unsigned)n;
+    sph_real y = (m & 1u) ? x : R(1.0);
+    for (unsigned bit = 1; bit < 6; bit++) {
         x = x * x;
-        if (m % 2)
-            y = y * x;
+        y = (m >> bit) & 1u ? y * x : y;
     }
     return n < 0 ? R(1.0) / y : y;
 }

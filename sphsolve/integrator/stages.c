@@ -55,21 +55,25 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
         run->ddt_p = timestep_variable(run);
     /* Each fluid particle's updates depend on itself only, and the
      * boundary updates (boundary_stage) on boundary particles only: one
-     * pass over the fluid, in the order of the legacy's separate loops. */
+     * pass over the fluid, in the order of the legacy's separate loops,
+     * then the equation of state over the same particles (the motion does
+     * not read it), each pass vectorised. */
 #pragma omp parallel
     {
 #pragma omp for schedule(static) nowait
         for (size_t i = first; i < nb; i++)
             stage_save(p, i);
-#pragma omp for schedule(static)
+#pragma omp for simd schedule(static) nowait
         for (size_t i = nb; i < n; i++) {
             stage_save(p, i);
             p->rho[i] = stage_half_rho(p, i, dt, dt2);
             p->pvol[i] = p->m[i] / p->rho[i];
             p->te[i] = stage_half_te(p, i, dt, dt2);
-            eos_particle(run, i);
             stage_half_motion(run, i, dt2);
         }
+        size_t a, b;
+        sph_static_share(nb, n, &a, &b);
+        eos_range(run, a, b);
     }
     boundary_stage(run, &stage_rule_predict, dt, dt2);
     return SPH_OK;

@@ -46,18 +46,24 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
     /* the whole step from the rates at the half step */
     if ((st = stage_rates(run, err)))
         return st;
-    /* one pass over the fluid: its density, energy and EoS, and its motion
-     * (which reads neither), each particle from itself only */
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        p->rho[i] = symplectic_rho(p, i, dt, dt2);
-        p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = symplectic_te(p, i, dt, dt2);
-        eos_particle(run, i);
-        p->u[i] = p->uo[i] + dt * rate_u(run, i);
-        p->w[i] = p->wo[i] + dt * rate_w(run, i);
-        p->x[i] = p->xo[i] + dt2 * (p->uo[i] + p->u[i]);
-        p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
+    /* one pass over the fluid: its density, energy and motion, each
+     * particle from itself only, then the EoS of the same particles (the
+     * motion does not read it), each pass vectorised */
+#pragma omp parallel
+    {
+#pragma omp for simd schedule(static) nowait
+        for (size_t i = nb; i < n; i++) {
+            p->rho[i] = symplectic_rho(p, i, dt, dt2);
+            p->pvol[i] = p->m[i] / p->rho[i];
+            p->te[i] = symplectic_te(p, i, dt, dt2);
+            p->u[i] = p->uo[i] + dt * rate_u(run, i);
+            p->w[i] = p->wo[i] + dt * rate_w(run, i);
+            p->x[i] = p->xo[i] + dt2 * (p->uo[i] + p->u[i]);
+            p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
+        }
+        size_t a, b;
+        sph_static_share(nb, n, &a, &b);
+        eos_range(run, a, b);
     }
     boundary_stage(run, &correct, dt, dt2);
     objects_move(run); /* with this step's dt, as the legacy */

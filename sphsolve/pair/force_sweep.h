@@ -43,36 +43,56 @@
 #define FORCE_NEEDS_VIEW_J 1
 #define FORCE_NEEDS_VIEW_I 0
 
-/* copies the fields the gathering search reads into list order */
-static void FORCE_FN(views)(struct sph_run *run)
+/* The fields the gathering search reads, in list order: for a list in
+ * storage order the particle arrays themselves, for the rest (and every
+ * field of a list out of order) copies. views_plan points the cell lists'
+ * views at them and says whether any copy is due; views_copy makes the
+ * copies, called inside a parallel region (each kind's list in the static
+ * split), after the fields are final. */
+static int FORCE_FN(views_copies)(const struct sph_run *run, int kind)
+{
+    const struct sph_particles *p = &run->p;
+    const struct sph_cells *c = &run->cells;
+    PAIR_WHEN_DECLARE(run);
+    int copies = 0;
+#define FORCE_VIEW_NEEDS_COPY(a, name, vw, how, when)                                           \
+    copies |= FORCE_NEEDS_VIEW_##how && (when) && !(c->in_order[kind] && VIEW_ARRAY_##vw(p));
+    FORCE_INPUTS(FORCE_VIEW_NEEDS_COPY, _)
+#undef FORCE_VIEW_NEEDS_COPY
+    (void)p;
+    (void)c;
+    (void)kind;
+    return FORCE_GATHERING_SEARCH && copies;
+}
+
+static int FORCE_FN(views_plan)(struct sph_run *run)
 {
 #if FORCE_GATHERING_SEARCH
     const struct sph_particles *p = &run->p;
     struct sph_cells *c = &run->cells;
     PAIR_WHEN_DECLARE(run);
-    int copies[2] = {0, 0};
     for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
         const int first = kind == KIND_BOUNDARY ? 0 : run->par.nb;
-        /* a list in storage order reads the particle arrays; the rest
-         * (and every field of a list out of order) is copied */
         for (int f = 0; f < VIEW_FIELDS; f++)
             c->view[kind][f] = c->view_buf[kind][f];
 #define FORCE_VIEW_ALIAS(a, name, vw, how, when)                                                \
-    if (FORCE_NEEDS_VIEW_##how && (when)) {                                                       \
-        if (c->in_order[kind] && VIEW_ARRAY_##vw(p))                                            \
-            c->view[kind][VIEW_##vw] = pair_view_at(VIEW_ARRAY_##vw(p), first);               \
-        else                                                                                      \
-            copies[kind] = 1;                                                                     \
-    }
+    if (FORCE_NEEDS_VIEW_##how && (when) && c->in_order[kind] && VIEW_ARRAY_##vw(p))            \
+        c->view[kind][VIEW_##vw] = pair_view_at(VIEW_ARRAY_##vw(p), first);
         FORCE_INPUTS(FORCE_VIEW_ALIAS, _)
 #undef FORCE_VIEW_ALIAS
     }
-    if (!copies[KIND_BOUNDARY] && !copies[KIND_FLUID])
-        return;
-    /* both kinds' copies in one parallel region */
-#pragma omp parallel
+#endif
+    return FORCE_FN(views_copies)(run, KIND_BOUNDARY) || FORCE_FN(views_copies)(run, KIND_FLUID);
+}
+
+static void FORCE_FN(views_copy)(struct sph_run *run)
+{
+#if FORCE_GATHERING_SEARCH
+    const struct sph_particles *p = &run->p;
+    struct sph_cells *c = &run->cells;
+    PAIR_WHEN_DECLARE(run);
     for (int kind = KIND_BOUNDARY; kind <= KIND_FLUID; kind++) {
-        if (!copies[kind])
+        if (!FORCE_FN(views_copies)(run, kind))
             continue;
         const int *list = c->list[kind];
         sph_real *const *v = c->view_buf[kind];
@@ -121,12 +141,13 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
                                               int i, sph_pos xi, sph_pos zi, struct pair_batch *b) \
     {                                                                                             \
         PAIR_WHEN_DECLARE_GROUPS(run, GROUPS);                                                    \
-        return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, tensile, sps, grad);  \
+        return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, tensile, sps, grad,   \
+                                     sound);                                                      \
     }
 static inline __attribute__((always_inline)) int
 FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2, int j3, int i,
                       sph_pos xi, sph_pos zi, struct pair_batch *b, const int tensile,
-                      const int sps, const int grad)
+                      const int sps, const int grad, const int sound)
 {
     const struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -140,6 +161,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     (void)tensile;
     (void)sps;
     (void)grad;
+    (void)sound;
     /* per input: i's value, broadcast, and (in locals: the vector stores
      * may alias anything, so pointers read through memory would be
      * reloaded on every iteration) the batch column and the field read */

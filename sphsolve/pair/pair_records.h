@@ -98,8 +98,10 @@ static inline __attribute__((always_inline)) void pair_transpose8(__m512d r[8])
 
 /* The sums of particles [i0, i1) from their records into the particle
  * arrays (l from pair_lanes_of with the particles): eight particles at a
- * time by the transposition above */
-static inline void pair_records_unpack(const double *acc, int width, size_t i0, size_t i1,
+ * time by the transposition above. The records are zeroed as they are
+ * read, ready for the next sweep (they are zero from their allocation:
+ * cells.c), so no pass of its own clears them. */
+static inline void pair_records_unpack(double *acc, int width, size_t i0, size_t i1,
                                        const struct pair_lanes *l)
 {
     size_t i = i0;
@@ -113,10 +115,15 @@ static inline void pair_records_unpack(const double *acc, int width, size_t i0, 
         for (int a = 8; a < l->n; a++)
             for (int k = 0; k < 8; k++)
                 l->field[a][i + (size_t)k] = acc[(i + (size_t)k) * (size_t)width + (size_t)a];
+        for (size_t e = 0; e < 8 * (size_t)width; e += 8)
+            _mm512_storeu_pd(acc + i * (size_t)width + e, _mm512_setzero_pd());
     }
     for (; i < i1; i++)
-        for (int a = 0; a < l->n; a++)
-            l->field[a][i] = acc[i * (size_t)width + (size_t)a];
+        for (int a = 0; a < width; a++) {
+            if (a < l->n)
+                l->field[a][i] = acc[i * (size_t)width + (size_t)a];
+            acc[i * (size_t)width + (size_t)a] = 0;
+        }
 }
 
 /* The in-order pass: pair after pair in the order found, i's record in

@@ -82,16 +82,20 @@ static inline unsigned pair_term_groups(int viscosity)
 }
 
 /* The run constants the `when` column of an input list may name: tensile
- * (the kernel's correction), sps and grad (the groups above). */
+ * (the kernel's correction), sps and grad (the groups above), and sound:
+ * whether the viscosity may read the sound speeds (the artificial one
+ * does; it never runs with the SPS group). */
 #define PAIR_WHEN_DECLARE(run) PAIR_WHEN_DECLARE_GROUPS(run, pair_term_groups(SPH_OPT(run, viscosity)))
 /* the same with the groups given: a constant in code compiled per group set */
 #define PAIR_WHEN_DECLARE_GROUPS(run, GROUPS)                                                     \
     const int tensile = (run)->par.tensile;                                                       \
     const int sps = ((GROUPS) & PAIR_GROUP_SPS) != 0;                                             \
     const int grad = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                           \
+    const int sound = ((GROUPS) & PAIR_GROUP_SPS) == 0;                                           \
     (void)tensile;                                                                                \
     (void)sps;                                                                                    \
-    (void)grad
+    (void)grad;                                                                                   \
+    (void)sound
 
 /* The inputs a pair's terms may read, gathered once per pair into the
  * batch. Which of them a body reads, and how each is formed from the two
