@@ -322,7 +322,7 @@ static void sort_range(struct sph_run *run, size_t first, size_t last)
         count[k + 1] += count[k];
     for (size_t s = first; s < last; s++)
         order[count[c->cell_of[s] >= 0 ? c->cell_of[s] : c->nct]++] = (int)s;
-    particles_permute(&run->p, first, last, order);
+    particles_permute(&run->p, first, last, order, NULL);
     for (size_t s = first; s < last; s++)
         c->cell_of[s] = run->p.flag[s] ? cell_of_particle(run, s) : -1;
 }
@@ -333,8 +333,28 @@ void cells_sort_fluid(struct sph_run *run)
 #if SPH_LEGACY_EXACT
     (void)run;
 #else
-    sort_range(run, (size_t)run->par.nb, run->p.n);
-    build_kind(run, KIND_FLUID, (size_t)run->par.nb, run->p.n, 0);
+    /* the fluid's lists at its current positions; in storage order
+     * already, nothing moves */
+    struct sph_cells *c = &run->cells;
+    const size_t nb = (size_t)run->par.nb, n = run->p.n;
+    build_kind(run, KIND_FLUID, nb, n, 1);
+    if (c->in_order[KIND_FLUID])
+        return;
+    /* the new order: the lists' entries (by cell, ascending slot within a
+     * cell), then the particles outside the lists */
+    int *order = c->sort_order, *list = c->list[KIND_FLUID];
+    const int nl = c->start[KIND_FLUID][c->nct];
+    memcpy(order, list, (size_t)nl * sizeof *order);
+    size_t k = (size_t)nl;
+    for (size_t s = nb; s < n; s++)
+        if (c->cell_of[s] < 0)
+            order[k++] = (int)s;
+    particles_permute(&run->p, nb, n, order, c->cell_of);
+    /* the lists now name the slots in order; the positions in list order
+     * (cx, cz) are those of the same particles */
+    for (int e = 0; e < nl; e++)
+        list[e] = (int)nb + e;
+    c->in_order[KIND_FLUID] = 1;
 #endif
 }
 

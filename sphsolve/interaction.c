@@ -5,6 +5,7 @@
 #include "boundary/pair_dynamic.h"
 #include "boundary/pair_repulsive.h"
 #include "pair_batch.h"
+#include "viscosity/sps_stress.h"
 
 /* A force sweep per boundary treatment (the pair bodies of boundary/),
  * made by one template (pair/force_sweep.h); kernel and viscosity are
@@ -84,10 +85,12 @@ void interaction_forces(struct sph_run *run)
     }
 #undef FORCE_RUN
     run->visc_dt = ctx.visc_dt;
+    const int sps = SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS;
 #if SPH_PAIR_RECORDS
     /* the records' sums into the particle arrays, each thread its
-     * particles of the static split; the records are left zeroed for the
-     * next sweep */
+     * particles of the static split (the records are left zeroed for the
+     * next sweep), and with SPS the stresses of the same particles from
+     * their velocity gradients, while they are in the thread's cache */
     struct pair_lanes l;
     pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
     const int width = run->cells.acc_width;
@@ -99,7 +102,12 @@ void interaction_forces(struct sph_run *run)
         pair_records_unpack(acc, width, a, b, &l);
         sph_static_share(nb, n, &a, &b);
         pair_records_unpack(acc, width, a, b, &l);
+        if (sps)
+            sps_stresses_range(run, a, b);
     }
+#else
+    if (sps)
+        sps_stresses(run);
 #endif
 }
 

@@ -1,7 +1,8 @@
 /* The force sweep ("ac"): for every integrated particle the SPH
  * acceleration (without gravity), density and thermal-energy rates and the
  * XSPH sum, in p->ax, az, ar, ate, ux, wx. integrator/rates.h forms the
- * integrators' rates from them. */
+ * integrators' rates from them. With SPS also the velocity gradients and
+ * from them the stresses the next sweep reads (viscosity/sps_stress.h). */
 #ifndef SPH_INTERACTION_H
 #define SPH_INTERACTION_H
 

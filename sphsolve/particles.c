@@ -1,5 +1,7 @@
 #include "particles.h"
 
+#include "parallel.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -33,7 +35,7 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
     p->flag = calloc(k, sizeof *p->flag);
     p->id = calloc(k, sizeof *p->id);
     p->slot = calloc(k, sizeof *p->slot);
-    p->scratch = calloc(k, sizeof *p->scratch);
+    p->scratch = calloc(k * PARTICLES_PERMUTE_ROWS, sizeof *p->scratch);
     p->n = n;
     bad |= !p->id || !p->slot || !p->scratch;
     for (size_t i = 0; !bad && i < n; i++)
@@ -93,48 +95,81 @@ void particles_free(struct sph_particles *p)
     memset(p, 0, sizeof *p);
 }
 
-/* gathers one array through the permutation, via the scratch buffer */
-static void permute_real(sph_real *a, double *tmp, size_t first, size_t m, const int *order)
+/* The arrays of a permutation: their address and element type */
+enum { PERMUTE_POS, PERMUTE_REAL, PERMUTE_INT };
+struct permute_field {
+    void *a;
+    int type;
+};
+
+static double permute_load(const struct permute_field *f, size_t i)
 {
-    for (size_t s = 0; s < m; s++)
-        tmp[s] = (double)a[order[s]];
-    for (size_t s = 0; s < m; s++)
-        a[first + s] = (sph_real)tmp[s];
+    switch (f->type) {
+    case PERMUTE_POS:
+        return (double)((const sph_pos *)f->a)[i];
+    case PERMUTE_REAL:
+        return (double)((const sph_real *)f->a)[i];
+    default:
+        return (double)((const int *)f->a)[i];
+    }
 }
 
-static void permute_pos(sph_pos *a, double *tmp, size_t first, size_t m, const int *order)
+static void permute_store(const struct permute_field *f, size_t i, double v)
 {
-    for (size_t s = 0; s < m; s++)
-        tmp[s] = (double)a[order[s]];
-    for (size_t s = 0; s < m; s++)
-        a[first + s] = (sph_pos)tmp[s];
+    switch (f->type) {
+    case PERMUTE_POS:
+        ((sph_pos *)f->a)[i] = (sph_pos)v;
+        break;
+    case PERMUTE_REAL:
+        ((sph_real *)f->a)[i] = (sph_real)v;
+        break;
+    default:
+        ((int *)f->a)[i] = (int)v;
+    }
 }
 
-static void permute_int(int *a, double *tmp, size_t first, size_t m, const int *order)
-{
-    for (size_t s = 0; s < m; s++)
-        tmp[s] = (double)a[order[s]];
-    for (size_t s = 0; s < m; s++)
-        a[first + s] = (int)tmp[s];
-}
-
-void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order)
+void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order,
+                       int *extra)
 {
     const size_t m = last - first;
-    /* the scratch holds m values; order[] names absolute old slots */
-#define PERM_POS(f) permute_pos(p->f, p->scratch, first, m, order);
-#define PERM_REAL(f) permute_real(p->f, p->scratch, first, m, order);
+    struct permute_field f[64];
+    int nf = 0;
+#define PERM_POS(x) f[nf++] = (struct permute_field){p->x, PERMUTE_POS};
+#define PERM_REAL(x) f[nf++] = (struct permute_field){p->x, PERMUTE_REAL};
+#define PERM_OPTIONAL(x)                                                                          \
+    if (p->x)                                                                                     \
+        f[nf++] = (struct permute_field){p->x, PERMUTE_REAL};
     POS_FIELDS(PERM_POS)
     REAL_FIELDS(PERM_REAL)
-#define PERM_OPTIONAL(f)                                                                          \
-    if (p->f)                                                                                     \
-        permute_real(p->f, p->scratch, first, m, order);
     OPTIONAL_FIELDS(PERM_OPTIONAL)
 #undef PERM_OPTIONAL
 #undef PERM_POS
 #undef PERM_REAL
-    permute_int(p->flag, p->scratch, first, m, order);
-    permute_int(p->id, p->scratch, first, m, order);
-    for (size_t s = first; s < last; s++)
-        p->slot[p->id[s]] = (int)s;
+    f[nf++] = (struct permute_field){p->flag, PERMUTE_INT};
+    f[nf++] = (struct permute_field){p->id, PERMUTE_INT};
+    if (extra)
+        f[nf++] = (struct permute_field){extra, PERMUTE_INT};
+    /* Each thread gathers the new values of its static share of the
+     * slots (mostly its own particles: the order moves few far), a few
+     * arrays at a time through the scratch rows, and once every thread
+     * has read the old values, writes them back; so the particles stay
+     * in their thread's cache, and a long list is not one thread's work. */
+#pragma omp parallel if (m > 2048)
+    {
+        size_t a, b;
+        sph_static_share(0, m, &a, &b);
+        for (int g = 0; g < nf; g += PARTICLES_PERMUTE_ROWS) {
+            const int ng = nf - g < PARTICLES_PERMUTE_ROWS ? nf - g : PARTICLES_PERMUTE_ROWS;
+            for (int r = 0; r < ng; r++)
+                for (size_t s = a; s < b; s++)
+                    p->scratch[(size_t)r * m + s] = permute_load(&f[g + r], (size_t)order[s]);
+#pragma omp barrier
+            for (int r = 0; r < ng; r++)
+                for (size_t s = a; s < b; s++)
+                    permute_store(&f[g + r], first + s, p->scratch[(size_t)r * m + s]);
+#pragma omp barrier
+        }
+        for (size_t s = a; s < b; s++)
+            p->slot[p->id[first + s]] = (int)(first + s);
+    }
 }

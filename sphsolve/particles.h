@@ -10,7 +10,13 @@ enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_er
 enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err);
 void particles_free(struct sph_particles *p);
 /* Moves the particles of slots [first, last) into the order given by
- * order[0 .. last-first) (old slots), keeping id/slot consistent. */
-void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order);
+ * order[0 .. last-first) (old slots), keeping id/slot consistent; extra,
+ * if not NULL, is an int per slot moved with them. In parallel where the
+ * range is long (not inside a parallel region). */
+void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order,
+                       int *extra);
+/* the arrays a permutation moves at a time (the scratch holds as many
+ * values per particle) */
+#define PARTICLES_PERMUTE_ROWS 8
 
 #endif

@@ -86,7 +86,7 @@ struct sph_particles {
      * the 0-based index in the case of the particle stored in slot s, and
      * slot[k] the slot of particle k. Files are always in case order. */
     int *id, *slot;
-    double *scratch; /* one value per particle, for reordering */
+    double *scratch; /* PARTICLES_PERMUTE_ROWS values per particle, for reordering */
     /* The density filters run between steps, when the sweep sums (ax ..
      * wx, pr) and the start-of-step copies (uo, wo, rhoo, teo) are dead:
      * their scratch lives there (filter_*.c), so no memory is spent on it. */

@@ -7,7 +7,6 @@
 #include "../kernel_correction/kernel_correction_kgc.h"
 #include "../parallel.h"
 #include "../timestep.h"
-#include "../viscosity/sps_stress.h"
 #include "../vorticity/vorticity.h"
 
 enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
@@ -19,9 +18,7 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
         return st;
     if (run->p.kgc_l11)
         kernel_correction_kgc(run);
-    interaction_forces(run);
-    if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
-        sps_stresses(run);
+    interaction_forces(run); /* with SPS the stresses for the next sweep too */
     if (run->p.kc_scale)
         kernel_correction_kc(run);
     if (run->ipoute && run->p.curl_a)

@@ -2,13 +2,12 @@
 
 #include "../parallel.h"
 
-void sps_stresses(struct sph_run *run)
+void sps_stresses_range(struct sph_run *run, size_t lo, size_t hi)
 {
     struct sph_particles *p = &run->p;
     const struct sph_params *k = &run->par;
-    const size_t n = p->n, nb = (size_t)k->nb;
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
+#pragma omp simd
+    for (size_t i = lo; i < hi; i++) {
         const sph_real dudx = p->dudx[i], dudz = p->dudz[i];
         const sph_real dwdx = p->dwdx[i], dwdz = p->dwdz[i];
         const sph_real shear = dudz + dwdx;
@@ -25,5 +24,16 @@ void sps_stresses(struct sph_run *run)
         p->txx[i] = txx * one_over_rho;
         p->txz[i] = txz * one_over_rho;
         p->tzz[i] = tzz * one_over_rho;
+    }
+}
+
+void sps_stresses(struct sph_run *run)
+{
+    const size_t n = run->p.n, nb = (size_t)run->par.nb;
+#pragma omp parallel
+    {
+        size_t a, b;
+        sph_static_share(nb, n, &a, &b);
+        sps_stresses_range(run, a, b);
     }
 }

@@ -9,5 +9,8 @@
 #include "../run.h"
 
 void sps_stresses(struct sph_run *run);
+/* the same for fluid particles [lo, hi) (inside a parallel region: the
+ * particles a thread has just summed) */
+void sps_stresses_range(struct sph_run *run, size_t lo, size_t hi);
 
 #endif
