@@ -10,6 +10,7 @@ set(SPH_SOLVER_SOURCES
     load.c
     capacity.c
     particles.c
+    shares.c
     cells.c
     limits.c
     interaction.c

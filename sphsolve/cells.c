@@ -259,7 +259,7 @@ static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, in
         const int nthr = sph_thread_count();
         int *count = c->thread_count + (size_t)sph_thread_num() * stride;
         size_t a, b;
-        sph_static_share(i0, i1, &a, &b);
+        sph_share(&run->shares, i0, i1, &a, &b);
         memset(count, 0, (size_t)nct * sizeof *count);
         for (size_t i = a; i < b; i++) {
             if (bin) {
@@ -322,7 +322,7 @@ static void sort_range(struct sph_run *run, size_t first, size_t last)
         count[k + 1] += count[k];
     for (size_t s = first; s < last; s++)
         order[count[c->cell_of[s] >= 0 ? c->cell_of[s] : c->nct]++] = (int)s;
-    particles_permute(&run->p, first, last, order, NULL);
+    particles_permute(&run->p, first, last, order, NULL, NULL);
     for (size_t s = first; s < last; s++)
         c->cell_of[s] = run->p.flag[s] ? cell_of_particle(run, s) : -1;
 }
@@ -349,7 +349,7 @@ void cells_sort_fluid(struct sph_run *run)
     for (size_t s = nb; s < n; s++)
         if (c->cell_of[s] < 0)
             order[k++] = (int)s;
-    particles_permute(&run->p, nb, n, order, c->cell_of);
+    particles_permute(&run->p, nb, n, order, c->cell_of, &run->shares);
     /* the lists now name the slots in order; the positions in list order
      * (cx, cz) are those of the same particles */
     for (int e = 0; e < nl; e++)

@@ -69,9 +69,9 @@ void interaction_forces(struct sph_run *run)
         _Pragma("omp parallel")                                                                   \
         {                                                                                         \
             size_t a, b;                                                                          \
-            sph_static_share(0, nb, &a, &b);                                                      \
+            sph_share(&run->shares, 0, nb, &a, &b);                                               \
             interaction_begin(p, a, b);                                                           \
-            sph_static_share(nb, n, &a, &b);                                                      \
+            sph_share(&run->shares, nb, n, &a, &b);                                               \
             interaction_begin(p, a, b);                                                           \
             if (copies) {                                                                         \
                 _Pragma("omp barrier")                                                            \
@@ -98,12 +98,14 @@ void interaction_forces(struct sph_run *run)
 #pragma omp parallel
     {
         size_t a, b;
-        sph_static_share(0, nb, &a, &b);
+        sph_share(&run->shares, 0, nb, &a, &b);
         pair_records_unpack(acc, width, a, b, &l);
-        sph_static_share(nb, n, &a, &b);
+        sph_share(&run->shares, nb, n, &a, &b);
+        const double t0 = sph_share_clock();
         pair_records_unpack(acc, width, a, b, &l);
         if (sps)
             sps_stresses_range(run, a, b);
+        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
     }
 #else
     if (sps)

@@ -27,13 +27,15 @@ int limits_check(struct sph_run *run)
      * made in storage order, so their messages are too */
     sph_real zmax = 0;
     int left = 0;
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) reduction(max : zmax) reduction(| : left)
-#endif
-    for (size_t i = (size_t)k->nb; i < p->n; i++) {
-        if (p->z[i] > zmax)
-            zmax = (sph_real)p->z[i];
-        left |= particle_left(run, i);
+#pragma omp parallel reduction(max : zmax) reduction(| : left)
+    {
+        size_t a, b;
+        sph_share(&run->shares, (size_t)k->nb, p->n, &a, &b);
+        for (size_t i = a; i < b; i++) {
+            if (p->z[i] > zmax)
+                zmax = (sph_real)p->z[i];
+            left |= particle_left(run, i);
+        }
     }
     long ncases = 0;
     for (size_t i = (size_t)k->nb; left && i < p->n; i++) {

@@ -188,6 +188,7 @@ int main(int argc, char **argv)
             close(lock);
         return st;
     }
+    sph_shares_init(&run.shares, sph_threads());
     st = simulation_run(&run, &err);
     /* PART.h5 keeps the snapshots written, whatever ended the run */
     struct sph_err err2 = {{0}};

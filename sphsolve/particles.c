@@ -129,7 +129,7 @@ static void permute_store(const struct permute_field *f, size_t i, double v)
 }
 
 void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order,
-                       int *extra)
+                       int *extra, const struct sph_shares *shares)
 {
     const size_t m = last - first;
     struct permute_field f[64];
@@ -157,7 +157,7 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
 #pragma omp parallel if (m > 2048)
     {
         size_t a, b;
-        sph_static_share(0, m, &a, &b);
+        sph_share(shares, 0, m, &a, &b);
         for (int g = 0; g < nf; g += PARTICLES_PERMUTE_ROWS) {
             const int ng = nf - g < PARTICLES_PERMUTE_ROWS ? nf - g : PARTICLES_PERMUTE_ROWS;
             for (int r = 0; r < ng; r++)

@@ -12,9 +12,10 @@ void particles_free(struct sph_particles *p);
 /* Moves the particles of slots [first, last) into the order given by
  * order[0 .. last-first) (old slots), keeping id/slot consistent; extra,
  * if not NULL, is an int per slot moved with them. In parallel where the
- * range is long (not inside a parallel region). */
+ * range is long (not inside a parallel region), each thread the slots of
+ * its share (shares.h; NULL: equal parts). */
 void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order,
-                       int *extra);
+                       int *extra, const struct sph_shares *shares);
 /* the arrays a permutation moves at a time (the scratch holds as many
  * values per particle) */
 #define PARTICLES_PERMUTE_ROWS 8

@@ -10,6 +10,7 @@
 
 #include "io_indat.h"
 #include "options.h"
+#include "shares.h"
 #include "sph_error.h"
 #include "sph_real.h"
 
@@ -241,6 +242,7 @@ struct sph_run {
      * integrators: an oscillator, a falling particle); NULL in runs */
     enum sph_status (*rates_hook)(struct sph_run *run, struct sph_err *err);
     long removed;       /* particles that left the domain */
+    struct sph_shares shares; /* the threads' parts of the particles (shares.h) */
 
     /* resume (resume.h) */
     int resume;                /* --resume: continue from RESUME.bin */

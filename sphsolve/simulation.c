@@ -27,12 +27,13 @@ static long first_unsound(const struct sph_run *run)
     size_t first = n;
 #pragma omp parallel reduction(min : first)
     {
-#pragma omp for schedule(static) nowait
-        for (size_t i = 0; i < nb; i++)
+        size_t a, b;
+        sph_share(&run->shares, 0, nb, &a, &b);
+        for (size_t i = a; i < b; i++)
             if (i < first && unsound(p, i))
                 first = i;
-#pragma omp for schedule(static) nowait
-        for (size_t i = nb; i < n; i++)
+        sph_share(&run->shares, nb, n, &a, &b);
+        for (size_t i = a; i < b; i++)
             if (i < first && unsound(p, i))
                 first = i;
     }
@@ -124,9 +125,12 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
         run->itime++;
         run->time = run->time + run->dt;
         report_step(run);
-        /* keep the storage in cell order; it does not change the physics */
-        if (run->itime % 10 == 0)
+        /* keep the storage in cell order (it does not change the physics),
+         * and the threads' parts of it in proportion to their speeds */
+        if (run->itime % 10 == 0) {
+            sph_shares_balance(&run->shares);
             cells_sort_fluid(run);
+        }
         if (run->ipoute) {
             run->ngrab++;
             if ((st = output_part(run, err)))

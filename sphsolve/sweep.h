@@ -484,12 +484,13 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         atomic_int *done = run->cells.row_done, *claim = run->cells.row_claim;
         const int nthr = sph_thread_count(), me = sph_thread_num();
         /* this thread's rows: those of its share of the fluid list, the
-         * share the particle loops' static split gives it (the fluid is
-         * stored in cell order), so that the particles stay in its cache */
+         * share of the particle loops (shares.h: the fluid is stored in
+         * cell order), so that the particles stay in its cache */
         const int *sf = run->cells.start[KIND_FLUID], ncx = run->cells.ncx;
-        const long nf = sf[nct];
-        const int lo = me == 0 ? 0 : sweep_row_of(sf, ncx, ncz, nf * me / nthr);
-        const int hi = me + 1 == nthr ? ncz : sweep_row_of(sf, ncx, ncz, nf * (me + 1) / nthr);
+        size_t e0, e1;
+        sph_share(&run->shares, 0, (size_t)sf[nct], &e0, &e1);
+        const int lo = me == 0 ? 0 : sweep_row_of(sf, ncx, ncz, (long)e0);
+        const int hi = me + 1 == nthr ? ncz : sweep_row_of(sf, ncx, ncz, (long)e1);
         const int top = hi - 1;
 #define SWEEP_ONE_ROW(r)                                                                          \
     do {                                                                                          \

@@ -15,8 +15,9 @@ sph_real timestep_variable(struct sph_run *run)
     {
         sph_real my_fa = -1000, my_cs = -1000;
         long my_i = -1;
-#pragma omp for schedule(static) nowait
-        for (size_t i = first; i < p->n; i++) {
+        size_t a, b;
+        sph_share(&run->shares, first, p->n, &a, &b);
+        for (size_t i = a; i < b; i++) {
             sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]);
             if (fa >= my_fa) { /* ties go to the last particle */
                 my_i = (long)i;

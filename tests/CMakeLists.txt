@@ -389,7 +389,8 @@ sph_test(ci_no_skips LABEL errors
 sph_test(compare_strict LABEL errors
          COMMAND bash ${SCRIPTS}/compare_strict.sh $<TARGET_FILE:sphcompare> ${SPH_LEGACY_DIR}/runs/Case1)
 foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
-          kernel_correction no_normals verlet_period wedge_no_moving vorticity2 kernel4 zero_density blowup)
+          kernel_correction no_normals verlet_period wedge_no_moving vorticity2 gamma64 kernel4
+          zero_density blowup)
   sph_test(solve_error_${e} LABEL errors
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})

@@ -57,20 +57,22 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
      * not read it), each pass vectorised. */
 #pragma omp parallel
     {
-#pragma omp for schedule(static) nowait
-        for (size_t i = first; i < nb; i++)
+        size_t a, b;
+        sph_share(&run->shares, first, nb, &a, &b);
+        for (size_t i = a; i < b; i++)
             stage_save(p, i);
-#pragma omp for simd schedule(static) nowait
-        for (size_t i = nb; i < n; i++) {
+        sph_share(&run->shares, nb, n, &a, &b);
+        const double t0 = sph_share_clock();
+#pragma omp simd
+        for (size_t i = a; i < b; i++) {
             stage_save(p, i);
             p->rho[i] = stage_half_rho(p, i, dt, dt2);
             p->pvol[i] = p->m[i] / p->rho[i];
             p->te[i] = stage_half_te(p, i, dt, dt2);
             stage_half_motion(run, i, dt2);
         }
-        size_t a, b;
-        sph_static_share(nb, n, &a, &b);
         eos_range(run, a, b);
+        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
     }
     boundary_stage(run, &stage_rule_predict, dt, dt2);
     return SPH_OK;

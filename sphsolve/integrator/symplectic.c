@@ -51,8 +51,11 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
      * motion does not read it), each pass vectorised */
 #pragma omp parallel
     {
-#pragma omp for simd schedule(static) nowait
-        for (size_t i = nb; i < n; i++) {
+        size_t a, b;
+        sph_share(&run->shares, nb, n, &a, &b);
+        const double t0 = sph_share_clock();
+#pragma omp simd
+        for (size_t i = a; i < b; i++) {
             p->rho[i] = symplectic_rho(p, i, dt, dt2);
             p->pvol[i] = p->m[i] / p->rho[i];
             p->te[i] = symplectic_te(p, i, dt, dt2);
@@ -61,9 +64,8 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
             p->x[i] = p->xo[i] + dt2 * (p->uo[i] + p->u[i]);
             p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
         }
-        size_t a, b;
-        sph_static_share(nb, n, &a, &b);
         eos_range(run, a, b);
+        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
     }
     boundary_stage(run, &correct, dt, dt2);
     objects_move(run); /* with this step's dt, as the legacy */

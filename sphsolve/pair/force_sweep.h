@@ -97,8 +97,9 @@ static void FORCE_FN(views_copy)(struct sph_run *run)
         const int *list = c->list[kind];
         sph_real *const *v = c->view_buf[kind];
         const int aliased = c->in_order[kind];
-#pragma omp for schedule(static) nowait
-        for (int e = 0; e < c->start[kind][c->nct]; e++) {
+        size_t e0, e1;
+        sph_share(&run->shares, 0, (size_t)c->start[kind][c->nct], &e0, &e1);
+        for (int e = (int)e0; e < (int)e1; e++) {
             const int j = list[e];
             (void)j;
 #define FORCE_VIEW_COPY(a, name, view, how, when)                                                 \

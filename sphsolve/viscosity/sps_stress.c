@@ -33,7 +33,7 @@ void sps_stresses(struct sph_run *run)
 #pragma omp parallel
     {
         size_t a, b;
-        sph_static_share(nb, n, &a, &b);
+        sph_share(&run->shares, nb, n, &a, &b);
         sps_stresses_range(run, a, b);
     }
 }

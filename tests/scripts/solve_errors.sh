@@ -29,6 +29,8 @@ verlet_period)   set_line INDAT 2 "           2"; set_line INDAT 45 "           
 wedge_no_moving) printf '           1\n  0.500000000    \n' > "$work/Tsunami_Landslide.txt"
                  regex="/Tsunami_Landslide.txt:1: iopt_RaichlenWedge: 1 asks for a sliding wedge, but the case has no moving boundary particles" ;;
 vorticity2)      set_line INDAT 44 "           2"; regex="/INDAT:44: i_vort: expected 0 or 1 \(write VORT files\), got '2'" ;;
+gamma64)         set_line INDAT 13 "   64.0000000    "
+                 regex="/INDAT:13: gamma: expected an equation-of-state exponent between -63 and 63, got '64'" ;;
 kernel4)         set_line INDAT 1 "           4"; regex="/INDAT:1: i_kernel: expected 1 \(Gaussian\), 2 \(quadratic\), 3 \(cubic spline\) or 5 \(Wendland quintic\), got '4'" ;;
 zero_density)    set_line IPART 2000 "  0.45000000E-01  0.15000000E-01  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.19472967E+05  0.45433873E+00"
                  regex="/IPART:2000: rho: expected a density > 0, got '0'" ;;

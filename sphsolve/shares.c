@@ -1,0 +1,43 @@
+#include "shares.h"
+
+#include <string.h>
+
+void sph_shares_init(struct sph_shares *s, int nthr)
+{
+    memset(s, 0, sizeof *s);
+    if (nthr < 1 || nthr > SPH_SHARES_MAX)
+        return; /* equal static parts */
+    s->nthr = nthr;
+    for (int t = 0; t <= nthr; t++)
+        s->cut[t] = (double)t / nthr;
+}
+
+void sph_shares_balance(struct sph_shares *s)
+{
+    const int nt = s->nthr;
+    if (nt < 2)
+        return;
+    double rate[SPH_SHARES_MAX], total = 0;
+    for (int t = 0; t < nt; t++) {
+        /* no measurement yet from some thread: keep the cuts */
+        if (!(s->acct[t].busy > 0 && s->acct[t].work > 0))
+            goto clear;
+        rate[t] = s->acct[t].work / s->acct[t].busy;
+        total += rate[t];
+    }
+    double part[SPH_SHARES_MAX], sum = 0;
+    for (int t = 0; t < nt; t++) {
+        /* halfway, and no thread below a fifth of an equal part, so that
+         * one slow measurement cannot starve a thread */
+        part[t] = 0.5 * (s->cut[t + 1] - s->cut[t]) + 0.5 * rate[t] / total;
+        if (part[t] < 0.2 / nt)
+            part[t] = 0.2 / nt;
+        sum += part[t];
+    }
+    for (int t = 0; t < nt; t++)
+        s->cut[t + 1] = s->cut[t] + part[t] / sum;
+    s->cut[nt] = 1;
+clear:
+    for (int t = 0; t < nt; t++)
+        s->acct[t].busy = s->acct[t].work = 0;
+}
