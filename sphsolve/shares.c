@@ -25,17 +25,20 @@ void sph_shares_balance(struct sph_shares *s)
         rate[t] = s->acct[t].work / s->acct[t].busy;
         total += rate[t];
     }
-    double part[SPH_SHARES_MAX], sum = 0;
+    /* halfway (the parts still add up to 1), and no thread below a fifth
+     * of an equal part, so that one slow measurement cannot starve a
+     * thread: those below are raised to it, the others make room */
+    const double least = 0.2 / nt;
+    double part[SPH_SHARES_MAX], raised = 0, rest = 0;
     for (int t = 0; t < nt; t++) {
-        /* halfway, and no thread below a fifth of an equal part, so that
-         * one slow measurement cannot starve a thread */
         part[t] = 0.5 * (s->cut[t + 1] - s->cut[t]) + 0.5 * rate[t] / total;
-        if (part[t] < 0.2 / nt)
-            part[t] = 0.2 / nt;
-        sum += part[t];
+        if (part[t] < least)
+            raised += least;
+        else
+            rest += part[t];
     }
     for (int t = 0; t < nt; t++)
-        s->cut[t + 1] = s->cut[t] + part[t] / sum;
+        s->cut[t + 1] = s->cut[t] + (part[t] < least ? least : part[t] * (1 - raised) / rest);
     s->cut[nt] = 1;
 clear:
     for (int t = 0; t < nt; t++)
