@@ -24,15 +24,20 @@ void dbc_stage(struct sph_run *run, const struct boundary_stage_rule *rule, sph_
     struct sph_particles *p = &run->p;
     const sph_real rho0 = run->par.rho0;
     const int state = rule->state;
-    SPH_PARALLEL_FOR
-    for (size_t i = 0; i < (size_t)run->par.nb; i++) {
-        p->rho[i] = rule->rho(p, i, dt, dt2);
-        if (p->rho[i] < rho0)
-            p->rho[i] = rho0;
-        if (state)
-            p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = rule->te(p, i, dt, dt2);
-        if (state)
-            eos_particle(run, i);
+    /* each thread its share of the boundary (shares.h) */
+#pragma omp parallel
+    {
+        size_t a, b;
+        sph_share(&run->shares, 0, (size_t)run->par.nb, &a, &b);
+        for (size_t i = a; i < b; i++) {
+            p->rho[i] = rule->rho(p, i, dt, dt2);
+            if (p->rho[i] < rho0)
+                p->rho[i] = rho0;
+            if (state)
+                p->pvol[i] = p->m[i] / p->rho[i];
+            p->te[i] = rule->te(p, i, dt, dt2);
+            if (state)
+                eos_particle(run, i);
+        }
     }
 }

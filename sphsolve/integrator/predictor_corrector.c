@@ -48,20 +48,29 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
         run->ddt_c = timestep_variable(run);
         run->dt = r_min(run->ddt_p, run->ddt_c);
     }
-    /* the half step, then the final state y = 2 y_half - y_0 */
-    SPH_PARALLEL_FOR
-    for (size_t i = nb; i < n; i++) {
-        p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
-        p->te[i] = p->teo[i] + dt2 * p->ate[i];
-        stage_half_motion(run, i, dt2);
-        p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
-        p->pvol[i] = p->m[i] / p->rho[i];
-        p->te[i] = R(2.0) * p->te[i] - p->teo[i];
-        eos_particle(run, i);
-        p->x[i] = R(2.0) * p->x[i] - p->xo[i];
-        p->z[i] = R(2.0) * p->z[i] - p->zo[i];
-        p->u[i] = R(2.0) * p->u[i] - p->uo[i];
-        p->w[i] = R(2.0) * p->w[i] - p->wo[i];
+    /* the half step, then the final state y = 2 y_half - y_0, each thread
+     * its share of the fluid (shares.h), vectorised; then the EoS of the
+     * same particles (the motion does not read it) */
+#pragma omp parallel
+    {
+        size_t a, b;
+        sph_share(&run->shares, nb, n, &a, &b);
+        const double t0 = sph_share_clock();
+#pragma omp simd
+        for (size_t i = a; i < b; i++) {
+            p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
+            p->te[i] = p->teo[i] + dt2 * p->ate[i];
+            stage_half_motion(run, i, dt2);
+            p->rho[i] = R(2.0) * p->rho[i] - p->rhoo[i];
+            p->pvol[i] = p->m[i] / p->rho[i];
+            p->te[i] = R(2.0) * p->te[i] - p->teo[i];
+            p->x[i] = R(2.0) * p->x[i] - p->xo[i];
+            p->z[i] = R(2.0) * p->z[i] - p->zo[i];
+            p->u[i] = R(2.0) * p->u[i] - p->uo[i];
+            p->w[i] = R(2.0) * p->w[i] - p->wo[i];
+        }
+        eos_range(run, a, b);
+        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
     }
     boundary_stage(run, &correct_half, run->dt, dt2);
     boundary_stage(run, &correct_final, run->dt, dt2);
