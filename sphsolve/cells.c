@@ -237,7 +237,7 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
  * With bin, the particles' cells first (cell_of: -1 for those out of
  * play); returns the first binned particle outside the grid, i1 if none
  * (the lists are then not usable). In parallel: each thread counts its
- * particles (its static share: the particle loops') per cell, one thread
+ * particles (its share: shares.h, as every particle loop) per cell, one thread
  * turns the counts into each thread's first entry per cell (a thread's
  * particles after those of the threads before it: the serial order), and
  * each thread places its particles and their positions. */

@@ -61,7 +61,7 @@ void interaction_forces(struct sph_run *run)
     /* One region before the sweep: every particle's p/rho^2 (with
      * repulsive boundaries the boundary particles' sums are not used, but
      * their pairs' vectorised terms read them), the boundary and the fluid
-     * each in the static split of the particle loops, then, once all are
+     * each in the threads' shares (shares.h), then, once all are
      * done, the copies the search reads. */
 #define FORCE_RUN(NAME, name)                                                                     \
     {                                                                                             \
@@ -88,7 +88,7 @@ void interaction_forces(struct sph_run *run)
     const int sps = SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS;
 #if SPH_PAIR_RECORDS
     /* the records' sums into the particle arrays, each thread its
-     * particles of the static split (the records are left zeroed for the
+     * particles of its share (the records are left zeroed for the
      * next sweep), and with SPS the stresses of the same particles from
      * their velocity gradients, while they are in the thread's cache */
     struct pair_lanes l;

@@ -1,8 +1,9 @@
-/* Threads: OpenMP where the compiler has it. Loops marked SPH_PARALLEL_FOR
- * work element by element, so their results do not depend on the number
- * of threads; the pair sweeps get the same property from their row order
- * (sweep.h). Sums over particles (energies) and the time-step maximum stay
- * serial: their order is part of the result. */
+/* Threads: OpenMP where the compiler has it. Particle loops work element
+ * by element (most take their part by the threads' shares: shares.h), so
+ * their results do not depend on the number of threads; the pair sweeps
+ * get the same property from their row order (sweep.h), the time step's
+ * maximum from its ties going to the last particle. Sums over particles
+ * (energies) stay serial: their order is part of the result. */
 #ifndef SPH_PARALLEL_H
 #define SPH_PARALLEL_H
 
@@ -25,9 +26,8 @@ static inline int sph_thread_num(void) { return 0; }
 #endif
 
 /* Inside a parallel region: this thread's part [*a, *b) of [lo, hi) in the
- * split of schedule(static) (the first hi - lo mod T threads one more),
- * for loops that must touch the same particles as the static loops, and
- * so stay in the same thread's cache. */
+ * split of schedule(static) (the first hi - lo mod T threads one more):
+ * the threads' shares (shares.h) where no cuts are set for the team. */
 static inline void sph_static_share(size_t lo, size_t hi, size_t *a, size_t *b)
 {
     const size_t nt = (size_t)sph_thread_count(), t = (size_t)sph_thread_num();

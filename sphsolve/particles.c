@@ -149,7 +149,7 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
     f[nf++] = (struct permute_field){p->id, PERMUTE_INT};
     if (extra)
         f[nf++] = (struct permute_field){extra, PERMUTE_INT};
-    /* Each thread gathers the new values of its static share of the
+    /* Each thread gathers the new values of its share of the
      * slots (mostly its own particles: the order moves few far), a few
      * arrays at a time through the scratch rows, and once every thread
      * has read the old values, writes them back; so the particles stay

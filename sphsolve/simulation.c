@@ -18,7 +18,7 @@ static int unsound(const struct sph_particles *p, size_t i)
 }
 
 /* The first particle whose state is not finite, or whose density is not
- * positive; -1 when all are sound. In the static split of the particle
+ * positive; -1 when all are sound. In the threads' shares of the particle
  * loops, so that each thread reads the particles in its cache. */
 static long first_unsound(const struct sph_run *run)
 {

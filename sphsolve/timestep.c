@@ -8,7 +8,7 @@ sph_real timestep_variable(struct sph_run *run)
     long i_fa = -1;
     size_t first = SPH_OPT(run, boundary) == BOUNDARY_REPULSIVE ? (size_t)k->nstart - 1
                                                                  : (size_t)k->nb;
-    /* in parallel, each thread over the particles of the static split
+    /* in parallel, each thread over the particles of its share (shares.h)
      * (those in its cache), then the threads' maxima merged: the largest
      * |a|, ties to the last particle, as a serial pass finds it */
 #pragma omp parallel

@@ -47,8 +47,8 @@
  * storage order the particle arrays themselves, for the rest (and every
  * field of a list out of order) copies. views_plan points the cell lists'
  * views at them and says whether any copy is due; views_copy makes the
- * copies, called inside a parallel region (each kind's list in the static
- * split), after the fields are final. */
+ * copies, called inside a parallel region (each kind's list in the
+ * threads' shares: shares.h), after the fields are final. */
 static int FORCE_FN(views_copies)(const struct sph_run *run, int kind)
 {
     const struct sph_particles *p = &run->p;
