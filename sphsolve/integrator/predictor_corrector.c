@@ -54,8 +54,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
 #pragma omp parallel
     {
         size_t a, b;
-        sph_share(&run->shares, nb, n, &a, &b);
-        const double t0 = sph_share_clock();
+        const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
             p->rho[i] = p->rhoo[i] + dt2 * p->ar[i];
@@ -69,8 +68,7 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
             p->u[i] = R(2.0) * p->u[i] - p->uo[i];
             p->w[i] = R(2.0) * p->w[i] - p->wo[i];
         }
-        eos_range(run, a, b);
-        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
+        stage_fluid_end(run, a, b, t0);
     }
     boundary_stage(run, &correct_half, run->dt, dt2);
     boundary_stage(run, &correct_final, run->dt, dt2);

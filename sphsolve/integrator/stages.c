@@ -61,8 +61,7 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
         sph_share(&run->shares, first, nb, &a, &b);
         for (size_t i = a; i < b; i++)
             stage_save(p, i);
-        sph_share(&run->shares, nb, n, &a, &b);
-        const double t0 = sph_share_clock();
+        const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
             stage_save(p, i);
@@ -71,8 +70,7 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
             p->te[i] = stage_half_te(p, i, dt, dt2);
             stage_half_motion(run, i, dt2);
         }
-        eos_range(run, a, b);
-        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
+        stage_fluid_end(run, a, b, t0);
     }
     boundary_stage(run, &stage_rule_predict, dt, dt2);
     return SPH_OK;

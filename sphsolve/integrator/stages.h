@@ -6,6 +6,7 @@
 #define SPH_STAGES_H
 
 #include "../boundary/boundary.h"
+#include "../eos/eos.h"
 #include "../run.h"
 #include "rates.h"
 
@@ -32,6 +33,24 @@ static inline void stage_half_motion(struct sph_run *run, size_t i, sph_real dt2
     p->z[i] = p->zo[i] + dt2 * rate_z(run, i);
     p->u[i] = p->uo[i] + dt2 * rate_u(run, i);
     p->w[i] = p->wo[i] + dt2 * rate_w(run, i);
+}
+
+/* An integrator's pass over the fluid, inside a parallel region: the
+ * thread's share [*a, *b) of particles [lo, hi) (shares.h) and the pass's
+ * start; then, after the pass, the equation of state of the same
+ * particles (vectorised: the pass must not read p or c) and the thread's
+ * time accounted for the shares' balance. */
+static inline double stage_fluid_begin(struct sph_run *run, size_t lo, size_t hi, size_t *a,
+                                       size_t *b)
+{
+    sph_share(&run->shares, lo, hi, a, b);
+    return sph_share_clock();
+}
+
+static inline void stage_fluid_end(struct sph_run *run, size_t a, size_t b, double start)
+{
+    eos_range(run, a, b);
+    sph_share_account(&run->shares, b - a, sph_share_clock() - start);
 }
 
 /* y = y_0 + dt2 f: the half step's density and thermal energy */

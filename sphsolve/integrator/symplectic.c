@@ -52,8 +52,7 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
 #pragma omp parallel
     {
         size_t a, b;
-        sph_share(&run->shares, nb, n, &a, &b);
-        const double t0 = sph_share_clock();
+        const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
             p->rho[i] = symplectic_rho(p, i, dt, dt2);
@@ -64,8 +63,7 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
             p->x[i] = p->xo[i] + dt2 * (p->uo[i] + p->u[i]);
             p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
         }
-        eos_range(run, a, b);
-        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
+        stage_fluid_end(run, a, b, t0);
     }
     boundary_stage(run, &correct, dt, dt2);
     objects_move(run); /* with this step's dt, as the legacy */
