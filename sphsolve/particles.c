@@ -102,37 +102,56 @@ struct permute_field {
     int type;
 };
 
-static double permute_load(const struct permute_field *f, size_t i)
+/* new values [a, b) of one array into dst, through the permutation
+ * (the type chosen once per array, not per value) */
+static void permute_gather(const struct permute_field *f, const int *order, size_t a, size_t b,
+                           double *dst)
 {
     switch (f->type) {
     case PERMUTE_POS:
-        return (double)((const sph_pos *)f->a)[i];
+        for (size_t s = a; s < b; s++)
+            dst[s] = (double)((const sph_pos *)f->a)[order[s]];
+        break;
     case PERMUTE_REAL:
-        return (double)((const sph_real *)f->a)[i];
+        for (size_t s = a; s < b; s++)
+            dst[s] = (double)((const sph_real *)f->a)[order[s]];
+        break;
     default:
-        return (double)((const int *)f->a)[i];
+        for (size_t s = a; s < b; s++)
+            dst[s] = (double)((const int *)f->a)[order[s]];
     }
 }
 
-static void permute_store(const struct permute_field *f, size_t i, double v)
+/* and back into slots first + [a, b) */
+static void permute_scatter(const struct permute_field *f, size_t first, size_t a, size_t b,
+                            const double *src)
 {
     switch (f->type) {
     case PERMUTE_POS:
-        ((sph_pos *)f->a)[i] = (sph_pos)v;
+        for (size_t s = a; s < b; s++)
+            ((sph_pos *)f->a)[first + s] = (sph_pos)src[s];
         break;
     case PERMUTE_REAL:
-        ((sph_real *)f->a)[i] = (sph_real)v;
+        for (size_t s = a; s < b; s++)
+            ((sph_real *)f->a)[first + s] = (sph_real)src[s];
         break;
     default:
-        ((int *)f->a)[i] = (int)v;
+        for (size_t s = a; s < b; s++)
+            ((int *)f->a)[first + s] = (int)src[s];
     }
 }
+
+/* every array a permutation may move: the fields, flag, id and an extra */
+#define PERMUTE_COUNT(x) +1
+enum { PERMUTE_FIELDS = 3 POS_FIELDS(PERMUTE_COUNT) REAL_FIELDS(PERMUTE_COUNT)
+                            OPTIONAL_FIELDS(PERMUTE_COUNT) };
+#undef PERMUTE_COUNT
 
 void particles_permute(struct sph_particles *p, size_t first, size_t last, const int *order,
                        int *extra, const struct sph_shares *shares)
 {
     const size_t m = last - first;
-    struct permute_field f[64];
+    struct permute_field f[PERMUTE_FIELDS];
     int nf = 0;
 #define PERM_POS(x) f[nf++] = (struct permute_field){p->x, PERMUTE_POS};
 #define PERM_REAL(x) f[nf++] = (struct permute_field){p->x, PERMUTE_REAL};
@@ -161,12 +180,10 @@ void particles_permute(struct sph_particles *p, size_t first, size_t last, const
         for (int g = 0; g < nf; g += PARTICLES_PERMUTE_ROWS) {
             const int ng = nf - g < PARTICLES_PERMUTE_ROWS ? nf - g : PARTICLES_PERMUTE_ROWS;
             for (int r = 0; r < ng; r++)
-                for (size_t s = a; s < b; s++)
-                    p->scratch[(size_t)r * m + s] = permute_load(&f[g + r], (size_t)order[s]);
+                permute_gather(&f[g + r], order, a, b, p->scratch + (size_t)r * m);
 #pragma omp barrier
             for (int r = 0; r < ng; r++)
-                for (size_t s = a; s < b; s++)
-                    permute_store(&f[g + r], first + s, p->scratch[(size_t)r * m + s]);
+                permute_scatter(&f[g + r], first, a, b, p->scratch + (size_t)r * m);
 #pragma omp barrier
         }
         for (size_t s = a; s < b; s++)
