@@ -358,6 +358,33 @@ void cells_sort_fluid(struct sph_run *run)
 #endif
 }
 
+/* With the grid unchanged and every moving boundary particle still in its
+ * cell (a paddle or a wedge moves a small part of a cell per step), the
+ * boundary lists a rebuild would make are those there are: only the
+ * moving particles' positions in list order change. Returns 0, changing
+ * nothing, where a rebuild is due. */
+static int boundary_lists_kept(struct sph_run *run)
+{
+    struct sph_cells *c = &run->cells;
+    const size_t nbf = (size_t)run->par.nbf, nb = (size_t)run->par.nb;
+    if (c->boundary_nct != c->nct)
+        return 0;
+    for (size_t i = nbf; i < nb; i++)
+        if (cell_of_particle(run, i) != c->cell_of[i])
+            return 0;
+    const int *list = c->list[KIND_BOUNDARY];
+    sph_pos *cx = c->cx[KIND_BOUNDARY], *cz = c->cz[KIND_BOUNDARY];
+    const int ne = c->start[KIND_BOUNDARY][c->nct];
+    for (int e = 0; e < ne; e++) {
+        const size_t j = (size_t)list[e];
+        if (j >= nbf) {
+            cx[e] = run->p.x[j];
+            cz[e] = run->p.z[j];
+        }
+    }
+    return 1;
+}
+
 enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
 {
     struct sph_cells *c = &run->cells;
@@ -381,6 +408,8 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
                         (double)run->p.x[outside], (double)run->p.z[outside]);
     /* fixed boundaries keep their lists while the grid keeps its size */
     if (!run->moving_objects && c->boundary_nct == c->nct)
+        return SPH_OK;
+    if (run->moving_objects && boundary_lists_kept(run))
         return SPH_OK;
     c->boundary_nct = c->nct;
     /* moving boundaries are binned only when something moves */
