@@ -4,17 +4,80 @@
 
 #include "boundary/pair_dynamic.h"
 #include "boundary/pair_repulsive.h"
+#include "pair/pair_records.h"
 #include "pair_batch.h"
 #include "viscosity/sps_stress.h"
 
 /* A force sweep per boundary treatment (the pair bodies of boundary/),
  * made by one template (pair/force_sweep.h); kernel and viscosity are
  * chosen per batch inside it. Each thread has its own batch and its own
- * maximum of v.r/(r^2 + eta^2). */
+ * maximum of v.r/(r^2 + eta^2). The passes before and after the pairs
+ * (below) run in the sweep's own parallel region. */
 struct force_ctx {
     sph_real visc_dt;
     struct pair_batch batch;
 };
+
+/* p/rho^2 of particles [a, b); in the non-record builds also the sums
+ * zeroed (the records are zeroed as they are read: pair_records.h) */
+static void interaction_begin(struct sph_particles *p, size_t a, size_t b)
+{
+    for (size_t i = a; i < b; i++) {
+        p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
+#if !SPH_PAIR_RECORDS
+        p->ax[i] = p->az[i] = p->ar[i] = 0;
+        p->ux[i] = p->wx[i] = 0;
+        p->ate[i] = 0;
+        if (p->dudx)
+            p->dudx[i] = p->dudz[i] = p->dwdx[i] = p->dwdz[i] = 0;
+#endif
+    }
+}
+
+/* Before the pairs, in the sweep's region: every particle's p/rho^2 (with
+ * repulsive boundaries the boundary particles' sums are not used, but
+ * their pairs' vectorised terms read them), the boundary and the fluid
+ * each in the threads' shares (shares.h); then the views' copies
+ * (force_sweep.h). */
+static void interaction_before(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
+    size_t a, b;
+    sph_share(&run->shares, 0, nb, &a, &b);
+    interaction_begin(p, a, b);
+    sph_share(&run->shares, nb, n, &a, &b);
+    interaction_begin(p, a, b);
+}
+
+#if SPH_PAIR_RECORDS
+/* After the pairs, in the sweep's region: the records' sums into the
+ * particle arrays, each thread its particles of its share (the records
+ * are left zeroed for the next sweep), and with SPS the stresses of the
+ * same particles from their velocity gradients, while they are in the
+ * thread's cache. */
+static void interaction_after(struct sph_run *run)
+{
+    struct sph_particles *p = &run->p;
+    const size_t n = p->n, nb = (size_t)run->par.nb;
+    const int sps = SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS;
+    struct pair_lanes l;
+    pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
+    const int width = run->cells.acc_width;
+    double *acc = run->cells.acc;
+    size_t a, b;
+    sph_share(&run->shares, 0, nb, &a, &b);
+    pair_records_unpack(acc, width, a, b, &l);
+    sph_share(&run->shares, nb, n, &a, &b);
+    const double t0 = sph_share_clock();
+    pair_records_unpack(acc, width, a, b, &l);
+    if (sps)
+        sps_stresses_range(run, a, b);
+    sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
+}
+#define FORCE_AFTER interaction_after
+#endif
+#define FORCE_BEFORE interaction_before
 
 #define FORCE_BODY dynamic
 #define FORCE_INPUTS PAIR_DYNAMIC_INPUTS
@@ -34,81 +97,22 @@ struct force_ctx {
 #undef FORCE_TERMS
 #undef FORCE_WALLS
 
-/* p/rho^2 of particles [a, b); in the non-record builds also the sums
- * zeroed (the records are zeroed as they are read: pair_records.h) */
-static void interaction_begin(struct sph_particles *p, size_t a, size_t b)
-{
-    for (size_t i = a; i < b; i++) {
-        p->pr[i] = p->p[i] / (p->rho[i] * p->rho[i]);
-#if !SPH_PAIR_RECORDS
-        p->ax[i] = p->az[i] = p->ar[i] = 0;
-        p->ux[i] = p->wx[i] = 0;
-        p->ate[i] = 0;
-        if (p->dudx)
-            p->dudx[i] = p->dudz[i] = p->dwdx[i] = p->dwdz[i] = 0;
-#endif
-    }
-}
-
 void interaction_forces(struct sph_run *run)
 {
-    struct sph_particles *p = &run->p;
-    const size_t n = p->n, nb = (size_t)run->par.nb;
     struct force_ctx ctx;
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
     ctx.batch.given_dr = 0;
-    /* One region before the sweep: every particle's p/rho^2 (with
-     * repulsive boundaries the boundary particles' sums are not used, but
-     * their pairs' vectorised terms read them), the boundary and the fluid
-     * each in the threads' shares (shares.h), then, once all are
-     * done, the copies the search reads. */
 #define FORCE_RUN(NAME, name)                                                                     \
-    {                                                                                             \
-        const int copies = force_views_plan_##name(run);                                          \
-        _Pragma("omp parallel")                                                                   \
-        {                                                                                         \
-            size_t a, b;                                                                          \
-            sph_share(&run->shares, 0, nb, &a, &b);                                               \
-            interaction_begin(p, a, b);                                                           \
-            sph_share(&run->shares, nb, n, &a, &b);                                               \
-            interaction_begin(p, a, b);                                                           \
-            if (copies) {                                                                         \
-                _Pragma("omp barrier")                                                            \
-                force_views_copy_##name(run);                                                     \
-            }                                                                                     \
-        }                                                                                         \
-        force_sweep_##name(run, &ctx);                                                            \
-    }
+    force_views_plan_##name(run);                                                                 \
+    force_sweep_##name(run, &ctx);
     switch (SPH_OPT(run, boundary)) {
         SPH_BOUNDARY_LIST(SPH_OPTION_CASE, FORCE_RUN)
     }
 #undef FORCE_RUN
     run->visc_dt = ctx.visc_dt;
-    const int sps = SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS;
-#if SPH_PAIR_RECORDS
-    /* the records' sums into the particle arrays, each thread its
-     * particles of its share (the records are left zeroed for the
-     * next sweep), and with SPS the stresses of the same particles from
-     * their velocity gradients, while they are in the thread's cache */
-    struct pair_lanes l;
-    pair_lanes_of(p, pair_term_groups(SPH_OPT(run, viscosity)), &l);
-    const int width = run->cells.acc_width;
-    double *acc = run->cells.acc;
-#pragma omp parallel
-    {
-        size_t a, b;
-        sph_share(&run->shares, 0, nb, &a, &b);
-        pair_records_unpack(acc, width, a, b, &l);
-        sph_share(&run->shares, nb, n, &a, &b);
-        const double t0 = sph_share_clock();
-        pair_records_unpack(acc, width, a, b, &l);
-        if (sps)
-            sps_stresses_range(run, a, b);
-        sph_share_account(&run->shares, b - a, sph_share_clock() - t0);
-    }
-#else
-    if (sps)
+#if !SPH_PAIR_RECORDS
+    if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
         sps_stresses(run);
 #endif
 }

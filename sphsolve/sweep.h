@@ -31,6 +31,12 @@
  *                              then required; every thread has its own)
  *   SWEEP_FLUID_ONLY           (optional) the body ignores pairs with a
  *                              boundary particle: they need not be found
+ * and, for either form, optionally
+ *   SWEEP_BEFORE(run) / SWEEP_AFTER(run): run by every thread of the
+ *     sweep's region, each on its own part, before the first pair (all
+ *     threads done before any pair) and after the last (all pairs done
+ *     first): the passes a sweep needs around it, without regions of
+ *     their own. They may hold barriers.
  * It is included once per pair body (the force sweep of each boundary
  * treatment: pair/force_sweep.h; the filters: filter/filter_batch.h).
  *
@@ -63,6 +69,24 @@
 #ifndef SWEEP_CTX_TYPE
 #define SWEEP_CTX_TYPE void
 #define SWEEP_CTX_DEFAULT
+#endif
+#ifdef SWEEP_BEFORE
+#define SWEEP_BEFORE_ALL(run)                                                                     \
+    do {                                                                                          \
+        SWEEP_BEFORE(run);                                                                        \
+        _Pragma("omp barrier")                                                                    \
+    } while (0)
+#else
+#define SWEEP_BEFORE_ALL(run) ((void)0)
+#endif
+#ifdef SWEEP_AFTER
+#define SWEEP_AFTER_ALL(run)                                                                      \
+    do {                                                                                          \
+        _Pragma("omp barrier")                                                                    \
+        SWEEP_AFTER(run);                                                                         \
+    } while (0)
+#else
+#define SWEEP_AFTER_ALL(run) ((void)0)
 #endif
 
 /* the default build's batched sweeps visit the pairs in strips (below) */
@@ -451,6 +475,12 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
     const int ncz = run->cells.ncz, nct = run->cells.nct;
     (void)ctx; /* bodies with nothing to merge */
 #if SPH_LEGACY_EXACT
+    /* the pairs in the legacy's order, by one thread; the passes around
+     * them by all */
+#ifdef SWEEP_BEFORE
+#pragma omp parallel
+    SWEEP_BEFORE(run);
+#endif
     for (int k1 = KIND_BOUNDARY; k1 <= KIND_FLUID; k1++) {
         for (int lz = 0; lz < ncz; lz++)
             SWEEP_ROW(run, ctx, k1, lz);
@@ -460,6 +490,10 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
             SWEEP_CAT(SWEEP_NAME, _seam)(run, ctx, k1, -1);
     }
     SWEEP_DRAIN(run, ctx);
+#ifdef SWEEP_AFTER
+#pragma omp parallel
+    SWEEP_AFTER(run);
+#endif
 #else
 #ifdef SWEEP_STRIPS
     cells_sweep_begin(&run->cells);
@@ -473,6 +507,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
         SWEEP_CTX_INIT(run, &local);
         SWEEP_CTX_TYPE *tctx = &local;
 #endif
+        SWEEP_BEFORE_ALL(run);
 #ifdef SWEEP_STRIPS
         /* Rows of one parity never write the same particle, and an odd
          * row starts only once the even rows beside it (the only rows that
@@ -552,6 +587,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
             }
         }
 #endif
+        SWEEP_AFTER_ALL(run);
 #ifndef SWEEP_CTX_DEFAULT
 #pragma omp critical
         SWEEP_CTX_MERGE(run, ctx, &local);
@@ -560,6 +596,8 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #endif
 }
 
+#undef SWEEP_BEFORE_ALL
+#undef SWEEP_AFTER_ALL
 #undef SWEEP_CELLS
 #undef SWEEP_STRIPS
 #undef SWEEP_FIRST_KIND

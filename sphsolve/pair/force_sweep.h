@@ -8,6 +8,10 @@
  *   FORCE_WALLS    void FORCE_WALLS(run, b): rewrites the terms of some pairs
  *                  of the batch after the vectorised pass (a part of the body
  *                  that is not worth vectorising: the repulsive walls)
+ *   FORCE_BEFORE(run), FORCE_AFTER(run): the includer's passes before and
+ *                  after the pairs, each thread on its part, in the sweep's
+ *                  region (sweep.h: SWEEP_BEFORE, SWEEP_AFTER); the views'
+ *                  copies (below) follow FORCE_BEFORE there
  *
  * What it makes, in the order a batch runs (pair_batch.h):
  *  - the gather: on AVX-512 builds the search gathers the accepted pairs'
@@ -407,6 +411,23 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
     b->n = 0;
 }
 
+/* in the sweep's region, before the pairs: the includer's pass, then
+ * (once every thread is done with it) the views' copies */
+static void FORCE_FN(before)(struct sph_run *run)
+{
+#ifdef FORCE_BEFORE
+    FORCE_BEFORE(run);
+#endif
+    if (FORCE_FN(views_copies)(run, KIND_BOUNDARY) || FORCE_FN(views_copies)(run, KIND_FLUID)) {
+#pragma omp barrier
+        FORCE_FN(views_copy)(run);
+    }
+}
+#define SWEEP_BEFORE(run) FORCE_FN(before)(run)
+#ifdef FORCE_AFTER
+#define SWEEP_AFTER(run) FORCE_AFTER(run)
+#endif
+
 #define SWEEP_NAME FORCE_FN(sweep)
 #define SWEEP_BATCH FORCE_FN(batch)
 #define SWEEP_CTX_TYPE struct force_ctx
@@ -420,6 +441,10 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
     FORCE_FN(search)(run, k2, j0, j1, j2, j3, i, xi, zi, b)
 #endif
 #include "../sweep.h"
+#undef SWEEP_BEFORE
+#ifdef SWEEP_AFTER
+#undef SWEEP_AFTER
+#endif
 #undef SWEEP_NAME
 #undef SWEEP_BATCH
 #undef SWEEP_CTX_TYPE
