@@ -10,21 +10,40 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The grid as the binning reads it, in locals (a loop that stores cells
+ * would otherwise read it again after every store). */
+struct cell_grid {
+    sph_real xmin, zmin, one_over_2h;
+    long ncx, nct;
+    int periodic_x;
+};
+
+static inline struct cell_grid cell_grid_of(const struct sph_run *run)
+{
+    const struct sph_cells *c = &run->cells;
+    return (struct cell_grid){c->xmin, c->zmin, run->par.one_over_2h,
+                              c->ncx,  c->nct,  SPH_OPT(run, periodic_x)};
+}
+
+/* Cell (0-based cell number) of a particle at (x, z), or -1 outside the
+ * grid; branch-free, so that a loop of them vectorises. */
+static inline int cell_at(const struct cell_grid *g, sph_pos x, sph_pos z)
+{
+    const sph_real fx = (sph_real)(x - g->xmin) * g->one_over_2h;
+    const sph_real fz = (sph_real)(z - g->zmin) * g->one_over_2h;
+    /* truncation toward zero, as the legacy int(): (-1, 0) is cell 0 */
+    const int inside = fx > -1 && fx < (sph_real)(1 << 30) && fz > -1 && fz < (sph_real)(1 << 30);
+    const long icell0 = inside ? (long)fx : 0, kcell = inside ? (long)fz : 0;
+    const long icell = g->periodic_x && icell0 >= g->ncx ? g->ncx - 1 : icell0;
+    const long ii = icell + kcell * g->ncx;
+    return inside && ii < g->nct ? (int)ii : -1;
+}
+
 /* Cell of particle k (0-based cell number), or -1 outside the grid. */
 static int cell_of_particle(const struct sph_run *run, size_t k)
 {
-    const struct sph_cells *c = &run->cells;
-    const sph_real one_over_2h = run->par.one_over_2h;
-    const sph_real fx = (sph_real)(run->p.x[k] - c->xmin) * one_over_2h;
-    const sph_real fz = (sph_real)(run->p.z[k] - c->zmin) * one_over_2h;
-    /* truncation toward zero, as the legacy int(): (-1, 0) is cell 0 */
-    if (!(fx > -1 && fx < (sph_real)(1 << 30) && fz > -1 && fz < (sph_real)(1 << 30)))
-        return -1;
-    int icell = (int)fx, kcell = (int)fz;
-    if (SPH_OPT(run, periodic_x) && icell >= c->ncx)
-        icell = c->ncx - 1;
-    long ii = icell + (long)kcell * c->ncx;
-    return ii < c->nct ? (int)ii : -1;
+    const struct cell_grid g = cell_grid_of(run);
+    return cell_at(&g, run->p.x[k], run->p.z[k]);
 }
 
 #if !SPH_LEGACY_EXACT
@@ -241,7 +260,15 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
  * turns the counts into each thread's first entry per cell (a thread's
  * particles after those of the threads before it: the serial order), and
  * each thread places its particles and their positions. */
-static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, int bin)
+/* what check_limits looks for, found while binning (scan != NULL): the
+ * highest particle, and whether any has left the container */
+struct limits_scan {
+    sph_real zmax;
+    int left;
+};
+
+static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, int bin,
+                         struct limits_scan *scan)
 {
     struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -249,27 +276,41 @@ static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, in
     sph_pos *cx = c->cx[kind], *cz = c->cz[kind];
     const int nct = c->nct;
     const size_t stride = c->cap + 1;
-    int in_order = 1;
+    int in_order = 1, left = 0;
     size_t outside = i1;
+    sph_real zmax = 0;
     /* a short list (a moving object's) costs less sorted by one thread
      * than the start of a parallel region */
 #pragma omp parallel num_threads(c->count_threads) if (i1 - i0 > 2048)                          \
-    reduction(& : in_order) reduction(min : outside)
+    reduction(& : in_order) reduction(min : outside) reduction(max : zmax) reduction(| : left)
     {
         const int nthr = sph_thread_count();
         int *count = c->thread_count + (size_t)sph_thread_num() * stride;
         size_t a, b;
         sph_share(&run->shares, i0, i1, &a, &b);
         memset(count, 0, (size_t)nct * sizeof *count);
-        for (size_t i = a; i < b; i++) {
-            if (bin) {
-                cell_of[i] = p->flag[i] ? cell_of_particle(run, i) : -1;
-                if (p->flag[i] && cell_of[i] < 0 && i < outside)
-                    outside = i;
+        if (scan) {
+#pragma omp simd reduction(max : zmax) reduction(| : left)
+            for (size_t i = a; i < b; i++) {
+                zmax = p->z[i] > zmax ? (sph_real)p->z[i] : zmax;
+                left |= limits_particle_left(run, i);
             }
+        }
+        if (bin) {
+            const struct cell_grid g = cell_grid_of(run);
+            const sph_pos *restrict x = p->x, *restrict z = p->z;
+            const int *restrict flag = p->flag;
+            int *restrict cells = cell_of;
+#pragma omp simd reduction(min : outside)
+            for (size_t i = a; i < b; i++) {
+                const int cc = flag[i] ? cell_at(&g, x[i], z[i]) : -1;
+                cells[i] = cc;
+                outside = flag[i] && cc < 0 && i < outside ? i : outside;
+            }
+        }
+        for (size_t i = a; i < b; i++)
             if (cell_of[i] >= 0)
                 count[cell_of[i]]++;
-        }
 #pragma omp barrier
 #pragma omp single
         {
@@ -300,6 +341,10 @@ static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, in
         }
     }
     c->in_order[kind] = in_order;
+    if (scan) {
+        scan->zmax = zmax;
+        scan->left = left;
+    }
     return outside;
 }
 
@@ -337,7 +382,7 @@ void cells_sort_fluid(struct sph_run *run)
      * already, nothing moves */
     struct sph_cells *c = &run->cells;
     const size_t nb = (size_t)run->par.nb, n = run->p.n;
-    build_kind(run, KIND_FLUID, nb, n, 1);
+    build_kind(run, KIND_FLUID, nb, n, 1, NULL);
     if (c->in_order[KIND_FLUID])
         return;
     /* the new order: the lists' entries (by cell, ascending slot within a
@@ -389,17 +434,34 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
 {
     struct sph_cells *c = &run->cells;
     const struct sph_params *k = &run->par;
-    if (limits_check(run))
-        return sph_fail(err, SPH_EFAIL,
-                        "step %ld, t = %.9g s: a fluid particle is so high that the cell grid "
-                        "would pass %d cells: the run blew up",
-                        run->itime + 1, (double)run->time, INT_MAX / 2);
-    enum sph_status st = ensure_cells(c, err);
-    if (st)
-        return st;
     const size_t n = run->p.n, nb = (size_t)k->nb, nbf = (size_t)k->nbf;
-    /* the first particle (in storage order) outside the grid, if any */
-    const size_t outside = build_kind(run, KIND_FLUID, nb, n, 1);
+    /* Most refreshes find no particle leaving and the grid's height kept:
+     * the fluid is binned at once on the current grid, with what
+     * check_limits looks for found on the way (one pass, one parallel
+     * region), and the lists stand if check_limits has nothing to do;
+     * else it does its work and the fluid is binned again. x-periodic,
+     * check_limits also moves boundary particles: always first. */
+    size_t outside = n;
+    int kept = 0;
+    if (!SPH_OPT(run, periodic_x)) {
+        struct limits_scan scan;
+        int ncz, nct;
+        outside = build_kind(run, KIND_FLUID, nb, n, 1, &scan);
+        kept = outside == n && !scan.left && !limits_grid_for(run, scan.zmax, &ncz, &nct) &&
+               ncz == c->ncz && nct == c->nct;
+    }
+    if (!kept) {
+        if (limits_check(run))
+            return sph_fail(err, SPH_EFAIL,
+                            "step %ld, t = %.9g s: a fluid particle is so high that the cell "
+                            "grid would pass %d cells: the run blew up",
+                            run->itime + 1, (double)run->time, INT_MAX / 2);
+        enum sph_status st = ensure_cells(c, err);
+        if (st)
+            return st;
+        /* the first particle (in storage order) outside the grid, if any */
+        outside = build_kind(run, KIND_FLUID, nb, n, 1, NULL);
+    }
     if (outside < n)
         return sph_fail(err, SPH_EFAIL,
                         "step %ld, t = %.9g s: particle %zu at (%.9g, %.9g) is outside the "
@@ -422,7 +484,7 @@ enum sph_status cells_refresh(struct sph_run *run, struct sph_err *err)
                             run->itime + 1, (double)run->time, (size_t)run->p.id[i] + 1,
                             (double)run->p.x[i], (double)run->p.z[i]);
     }
-    build_kind(run, KIND_BOUNDARY, 0, nb, 0);
+    build_kind(run, KIND_BOUNDARY, 0, nb, 0, NULL);
     return SPH_OK;
 }
 

@@ -29,5 +29,15 @@ void cells_sweep_begin(struct sph_cells *c);
  * -1 when that grid would pass its cell-count limit (a particle flung
  * absurdly high). */
 int limits_check(struct sph_run *run);
+/* the grid's height (cells ncz, nct) check_limits sets for the highest
+ * fluid particle at zmax; -1 past the cell-count limit */
+int limits_grid_for(const struct sph_run *run, sph_real zmax, int *ncz, int *nct);
+/* a fluid particle still in the computation, outside the container */
+static inline int limits_particle_left(const struct sph_run *run, size_t i)
+{
+    const struct sph_particles *p = &run->p;
+    return p->flag[i] == 1 && (p->x[i] > run->xmax_container || p->x[i] < run->xmin_container ||
+                               p->z[i] < run->zmin_container);
+}
 
 #endif

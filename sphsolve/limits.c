@@ -9,12 +9,29 @@
 #include "periodic.h"
 #include "report.h"
 
-/* a fluid particle still in the computation, outside the container */
-static inline int particle_left(const struct sph_run *run, size_t i)
+#define particle_left limits_particle_left
+
+/* The grid's height for the highest fluid particle at zmax: the grid
+ * grows in whole cells above zcontrol, else has its height at start-up.
+ * Returns -1 where it would pass the cell-count limit. */
+int limits_grid_for(const struct sph_run *run, sph_real zmax, int *ncz, int *nct)
 {
-    const struct sph_particles *p = &run->p;
-    return p->flag[i] == 1 && (p->x[i] > run->xmax_container || p->x[i] < run->xmin_container ||
-                               p->z[i] < run->zmin_container);
+    const struct sph_cells *c = &run->cells;
+    const struct sph_params *k = &run->par;
+    sph_real differ = zmax - c->zcontrol;
+    if (differ > 0) {
+        /* a particle flung far up (a blow-up) must not overflow the count */
+        if (!((double)differ * k->one_over_2h + c->ncz_ini + 2 < (double)INT_MAX / 2 / c->ncx))
+            return -1;
+        int nn = (int)(differ * k->one_over_2h) + 1;
+        zmax = c->zcontrol + k->two_h * (sph_real)nn;
+        *ncz = (int)((zmax - c->zmin) * k->one_over_2h) + 1;
+        *nct = c->ncx * *ncz;
+    } else {
+        *nct = c->nct_ini;
+        *ncz = c->ncz_ini;
+    }
+    return 0;
 }
 
 int limits_check(struct sph_run *run)
@@ -68,18 +85,5 @@ int limits_check(struct sph_run *run)
                 zmax = (sph_real)p->z[i];
             p->x[i] = periodic_wrap_x(run, p->x[i]);
         }
-    sph_real differ = zmax - c->zcontrol;
-    if (differ > 0) {
-        /* a particle flung far up (a blow-up) must not overflow the count */
-        if (!((double)differ * k->one_over_2h + c->ncz_ini + 2 < (double)INT_MAX / 2 / c->ncx))
-            return -1;
-        int nn = (int)(differ * k->one_over_2h) + 1;
-        zmax = c->zcontrol + k->two_h * (sph_real)nn;
-        c->ncz = (int)((zmax - c->zmin) * k->one_over_2h) + 1;
-        c->nct = c->ncx * c->ncz;
-    } else {
-        c->nct = c->nct_ini;
-        c->ncz = c->ncz_ini;
-    }
-    return 0;
+    return limits_grid_for(run, zmax, &c->ncz, &c->nct);
 }
