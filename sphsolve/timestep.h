@@ -11,4 +11,20 @@
 /* Sets run->dtinfo and returns dt_new. */
 sph_real timestep_variable(struct sph_run *run);
 
+/* The same in parts, for a pass that has the particles at hand anyway:
+ * inside a parallel region each thread scans its parts of the particles
+ * from timestep_first on (timestep_scan, before the pass changes their
+ * sound speeds) and merges what it found (timestep_merge, under a
+ * critical section); after the region timestep_finish sets run->dtinfo
+ * and returns dt_new, as timestep_variable would have. */
+struct timestep_max {
+    sph_real fa, cs; /* the largest |a| (of particle i, -1: none) and sound speed */
+    long i;
+};
+#define TIMESTEP_MAX_NONE ((struct timestep_max){-1000, -1000, -1})
+size_t timestep_first(const struct sph_run *run);
+void timestep_scan(const struct sph_run *run, size_t a, size_t b, struct timestep_max *m);
+void timestep_merge(struct timestep_max *into, const struct timestep_max *m);
+sph_real timestep_finish(struct sph_run *run, const struct timestep_max *m);
+
 #endif

@@ -48,20 +48,32 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
     enum sph_status st = stage_rates(run, err);
     if (st)
         return st;
-    if (run->par.variable_dt)
-        run->ddt_p = timestep_variable(run);
     /* Each fluid particle's updates depend on itself only, and the
      * boundary updates (boundary_stage) on boundary particles only: one
      * pass over the fluid, in the order of the legacy's separate loops,
      * then the equation of state over the same particles (the motion does
-     * not read it), each pass vectorised. */
+     * not read it), each pass vectorised. The time step from the rates
+     * just found is taken in the same region, each thread from its
+     * particles before it changes their sound speeds. */
+    const int vdt = run->par.variable_dt;
+    const size_t tfirst = timestep_first(run);
+    struct timestep_max tmax = TIMESTEP_MAX_NONE;
 #pragma omp parallel
     {
+        struct timestep_max mine = TIMESTEP_MAX_NONE;
         size_t a, b;
         sph_share(&run->shares, first, nb, &a, &b);
+        if (vdt)
+            timestep_scan(run, a > tfirst ? a : tfirst, b, &mine);
         for (size_t i = a; i < b; i++)
             stage_save(p, i);
         const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
+        if (vdt) {
+            /* the boundary particles before the first: none of this region's */
+            if (tfirst < first && sph_thread_num() == 0)
+                timestep_scan(run, tfirst, first < nb ? first : nb, &mine);
+            timestep_scan(run, a, b, &mine);
+        }
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
             stage_save(p, i);
@@ -71,7 +83,13 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
             stage_half_motion(run, i, dt2);
         }
         stage_fluid_end(run, a, b, t0);
+        if (vdt) {
+#pragma omp critical
+            timestep_merge(&tmax, &mine);
+        }
     }
+    if (vdt)
+        run->ddt_p = timestep_finish(run, &tmax);
     boundary_stage(run, &stage_rule_predict, dt, dt2);
     return SPH_OK;
 }
