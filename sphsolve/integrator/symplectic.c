@@ -48,10 +48,22 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
         return st;
     /* one pass over the fluid: its density, energy and motion, each
      * particle from itself only, then the EoS of the same particles (the
-     * motion does not read it), each pass vectorised */
+     * motion does not read it), each pass vectorised; then, in the same
+     * region, the time step from the final sound speeds and the rates at
+     * the half step (what the boundary stage and the objects change after
+     * it is not read: DBC's boundary particles do not set the step, the
+     * repulsive boundary stage does nothing, objects only move) */
+    const int vdt = run->par.variable_dt;
+    const size_t tfirst = timestep_first(run);
+    struct timestep_max tmax = TIMESTEP_MAX_NONE;
 #pragma omp parallel
     {
+        struct timestep_max mine = TIMESTEP_MAX_NONE;
         size_t a, b;
+        if (vdt && tfirst < nb) {
+            sph_share(&run->shares, tfirst, nb, &a, &b);
+            timestep_scan(run, a, b, &mine);
+        }
         const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
@@ -64,11 +76,16 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
             p->z[i] = p->zo[i] + dt2 * (p->wo[i] + p->w[i]);
         }
         stage_fluid_end(run, a, b, t0);
+        if (vdt) {
+            timestep_scan(run, a, b, &mine);
+#pragma omp critical
+            timestep_merge(&tmax, &mine);
+        }
     }
     boundary_stage(run, &correct, dt, dt2);
     objects_move(run); /* with this step's dt, as the legacy */
-    if (run->par.variable_dt) {
-        run->ddt_c = timestep_variable(run);
+    if (vdt) {
+        run->ddt_c = timestep_finish(run, &tmax);
         run->dt = r_min(run->ddt_p, run->ddt_c);
     }
     return SPH_OK;
