@@ -169,29 +169,28 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     (void)sound;
     /* per input: i's value, broadcast, and (in locals: the vector stores
      * may alias anything, so pointers read through memory would be
-     * reloaded on every iteration) the batch column and the field read */
+     * reloaded on every iteration) the field read; the batch columns are
+     * addressed from the batch itself (one register for all of them) */
 #define FORCE_SETUP(a, name, view, how, when)                                                     \
     const __m512d FORCE_CAT(vi_, name) = _mm512_set1_pd((when) ? VIEW_VALUE_##view(p, i) : 0);    \
-    sph_real *FORCE_CAT(col_, name) = b->in[IN_##name];                                           \
     const sph_real *FORCE_CAT(src_, name) =                                                       \
         FORCE_NEEDS_VIEW_##how && (when) ? v[VIEW_##view] : NULL;                                 \
     (void)FORCE_CAT(src_, name);                                                                  \
     (void)FORCE_CAT(vi_, name);
     FORCE_INPUTS(FORCE_SETUP, _)
 #undef FORCE_SETUP
-    int *bj = b->j, *bi = b->i;
-    sph_pos *bdx = b->drx, *bdz = b->drz;
+
     const int n0 = b->n;
     int n = n0;
 /* the accepted lanes of x, stored from entry n of dst */
 #define PUT(dst, x) _mm512_storeu_pd((dst) + n, _mm512_maskz_compress_pd(m, x))
 #define FIELD(f) _mm512_maskz_loadu_pd(valid, (f) + jj)
 #define FORCE_PUT_SUB(name)                                                                       \
-    PUT(FORCE_CAT(col_, name), _mm512_sub_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
+    PUT(b->in[IN_##name], _mm512_sub_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
 #define FORCE_PUT_ADD(name)                                                                       \
-    PUT(FORCE_CAT(col_, name), _mm512_add_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
-#define FORCE_PUT_J(name) PUT(FORCE_CAT(col_, name), FIELD(FORCE_CAT(src_, name)))
-#define FORCE_PUT_I(name) _mm512_storeu_pd(FORCE_CAT(col_, name) + n, FORCE_CAT(vi_, name))
+    PUT(b->in[IN_##name], _mm512_add_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
+#define FORCE_PUT_J(name) PUT(b->in[IN_##name], FIELD(FORCE_CAT(src_, name)))
+#define FORCE_PUT_I(name) _mm512_storeu_pd(b->in[IN_##name] + n, FORCE_CAT(vi_, name))
 #define FORCE_PUT(a, name, view, how, when)                                                       \
     if (when)                                                                                     \
         FORCE_PUT_##how(name);
@@ -207,10 +206,10 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
                 continue;
             const __m256i vj =
                 _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
-            _mm256_storeu_si256((__m256i *)(bj + n), vj);
-            _mm256_storeu_si256((__m256i *)(bi + n), vi);
-            PUT(bdx, dx);
-            PUT(bdz, dz);
+            _mm256_storeu_si256((__m256i *)(b->j + n), vj);
+            _mm256_storeu_si256((__m256i *)(b->i + n), vi);
+            PUT(b->drx, dx);
+            PUT(b->drz, dz);
             FORCE_INPUTS(FORCE_PUT, _)
             n += __builtin_popcount(m);
         }
