@@ -5,6 +5,7 @@
 #define SPH_KERNEL_CUBIC_H
 
 #include "../run.h"
+#include "kernel_q.h"
 
 static inline void kernel_cubic_init(struct sph_params *k, sph_real pi)
 {
@@ -27,7 +28,7 @@ SPH_PAIR_FN void kernel_cubic(const struct sph_params *k, sph_real rr2, sph_pos 
                                 sph_real *wab, sph_real *frx, sph_real *frz)
 {
     const sph_real rad = r_sqrt(rr2);
-    const sph_real qq = rad / k->h;
+    const sph_real qq = kernel_q(k, rad);
     /* both pieces, then one division by rad for the one chosen: the same
      * operations as a branch per piece, without a second division where
      * the loop is vectorised */

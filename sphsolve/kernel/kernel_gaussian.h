@@ -4,6 +4,7 @@
 #define SPH_KERNEL_GAUSSIAN_H
 
 #include "../run.h"
+#include "kernel_q.h"
 
 static inline void kernel_gaussian_init(struct sph_params *k, sph_real pi)
 {
@@ -20,7 +21,7 @@ SPH_PAIR_FN void kernel_gaussian(const struct sph_params *k, sph_real rr2, sph_p
                                    sph_pos drz, sph_real *wab, sph_real *frx, sph_real *frz)
 {
     sph_real rad = r_sqrt(rr2);
-    sph_real qq = rad / k->h;
+    sph_real qq = kernel_q(k, rad);
     sph_real e = r_exp(-(qq * qq) / R(1.0));
     *wab = k->a2 * e;
     sph_real fac = k->f1 * qq * e / rad;

@@ -3,6 +3,7 @@
 #define SPH_KERNEL_QUADRATIC_H
 
 #include "../run.h"
+#include "kernel_q.h"
 
 static inline void kernel_quadratic_init(struct sph_params *k, sph_real pi)
 {
@@ -19,7 +20,7 @@ SPH_PAIR_FN void kernel_quadratic(const struct sph_params *k, sph_real rr2, sph_
                                     sph_pos drz, sph_real *wab, sph_real *frx, sph_real *frz)
 {
     sph_real rad = r_sqrt(rr2);
-    sph_real qq = rad / k->h;
+    sph_real qq = kernel_q(k, rad);
     *wab = k->b1 * (R(0.25) * qq * qq - qq + R(1.0));
     sph_real fac = k->e1 * (R(0.5) * qq - R(1.0)) / rad;
     *frx = (sph_real)(fac * drx);

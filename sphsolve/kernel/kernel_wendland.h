@@ -5,6 +5,7 @@
 #define SPH_KERNEL_WENDLAND_H
 
 #include "../run.h"
+#include "kernel_q.h"
 
 static inline void kernel_wendland_init(struct sph_params *k, sph_real pi)
 {
@@ -19,7 +20,7 @@ SPH_PAIR_FN void kernel_wendland(const struct sph_params *k, sph_real rr2, sph_p
                                    sph_pos drz, sph_real *wab, sph_real *frx, sph_real *frz)
 {
     sph_real rad = r_sqrt(rr2);
-    sph_real qq = rad / k->h;
+    sph_real qq = kernel_q(k, rad);
     sph_real wqq = R(2.0) * qq + R(1.0);
     sph_real wqq1 = R(1.0) - R(0.5) * qq;
     sph_real wqq2 = wqq1 * wqq1;
