@@ -35,6 +35,7 @@ int main(void)
         struct sph_params k = {0};
         k.h = R(0.037);
         k.h2 = k.h * k.h;
+        k.one_over_h = R(1.0) / k.h;
         k.fourh2 = R(4.0) * k.h2;
         CHECK(kernel_init(&k, kernels[n].id, (sph_real)M_PI) == 0);
         /* radial integral 2 pi int_0^2h W(r) r dr, Simpson's rule */
