@@ -13,7 +13,8 @@
 # generated once by the first build's sphgen, run to T (default 1.0 s) R
 # times (default 3) per program, the builds on T threads (default 2).
 # Prints each program's wall times, median and the legacy's median over
-# it, and a probe of the machine before and after: the speed of a loop
+# it (and the median of the rounds' ratios), and a probe of the machine
+# before and after: the speed of a loop
 # over cached data on one core alone and on every core at once. Where the
 # cores are much slower together than alone (a virtual machine whose cores
 # share a physical one, or a busy host), the threaded runs are slowed and
@@ -97,12 +98,16 @@ for ((r = 1; r <= runs; r++)); do
 done
 probe after
 echo
-echo "| program | wall s (median) | runs (s) | legacy / it |"
-echo "|---|---|---|---|"
+# per build: the medians' ratio, and the median of each round's ratio
+# (the legacy's run over the build's run just after it: a drift in the
+# machine's speed between rounds cancels)
+echo "| program | wall s (median) | runs (s) | legacy / it (medians) | legacy / it (median of rounds) |"
+echo "|---|---|---|---|---|"
 ml=$(printf '%s\n' ${times[L]} | median)
-echo "| legacy SPHYSICS_2D | $ml | ${times[L]# } | 1 |"
+echo "| legacy SPHYSICS_2D | $ml | ${times[L]# } | 1 | 1 |"
 for k in $(seq 0 $((${#builds[@]} - 1))); do
     m=$(printf '%s\n' ${times[$k]} | median)
-    awk -v n="${builds[$k]}" -v m="$m" -v l="$ml" -v r="${times[$k]# }" -v t="$threads" \
-        'BEGIN { printf "| %s (%s threads) | %s | %s | %.2fx |\n", n, t, m, r, l / m }'
+    mr=$(paste <(printf '%s\n' ${times[L]}) <(printf '%s\n' ${times[$k]}) | awk '{ print $1 / $2 }' | median)
+    awk -v n="${builds[$k]}" -v m="$m" -v l="$ml" -v r="${times[$k]# }" -v t="$threads" -v mr="$mr" \
+        'BEGIN { printf "| %s (%s threads) | %s | %s | %.2fx | %.2fx |\n", n, t, m, r, l / m, mr }'
 done
