@@ -251,6 +251,13 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
     return cells_setup(run, err);
 }
 
+/* what check_limits looks for, found while binning (scan != NULL): the
+ * highest particle, and whether any has left the container */
+struct limits_scan {
+    sph_real zmax;
+    int left;
+};
+
 /* Counting sort of particles [i0, i1) into the lists of one kind; the
  * order inside a cell is ascending particle index, as the legacy lists.
  * With bin, the particles' cells first (cell_of: -1 for those out of
@@ -259,14 +266,8 @@ enum sph_status cells_init(struct sph_run *run, struct sph_err *err)
  * particles (its share: shares.h, as every particle loop) per cell, one thread
  * turns the counts into each thread's first entry per cell (a thread's
  * particles after those of the threads before it: the serial order), and
- * each thread places its particles and their positions. */
-/* what check_limits looks for, found while binning (scan != NULL): the
- * highest particle, and whether any has left the container */
-struct limits_scan {
-    sph_real zmax;
-    int left;
-};
-
+ * each thread places its particles and their positions. With scan, also
+ * what check_limits looks for among them (cells_refresh). */
 static size_t build_kind(struct sph_run *run, int kind, size_t i0, size_t i1, int bin,
                          struct limits_scan *scan)
 {
