@@ -68,12 +68,8 @@ enum sph_status stage_predict(struct sph_run *run, struct sph_err *err)
         for (size_t i = a; i < b; i++)
             stage_save(p, i);
         const double t0 = stage_fluid_begin(run, nb, n, &a, &b);
-        if (vdt) {
-            /* the boundary particles before the first: none of this region's */
-            if (tfirst < first && sph_thread_num() == 0)
-                timestep_scan(run, tfirst, first < nb ? first : nb, &mine);
+        if (vdt) /* (the step's particles start at or after first: timestep_first) */
             timestep_scan(run, a, b, &mine);
-        }
 #pragma omp simd
         for (size_t i = a; i < b; i++) {
             stage_save(p, i);
