@@ -9,8 +9,6 @@
 #include "periodic.h"
 #include "report.h"
 
-#define particle_left limits_particle_left
-
 /* The grid's height for the highest fluid particle at zmax: the grid
  * grows in whole cells above zcontrol, else has its height at start-up.
  * Returns -1 where it would pass the cell-count limit. */
@@ -51,12 +49,12 @@ int limits_check(struct sph_run *run)
         for (size_t i = a; i < b; i++) {
             if (p->z[i] > zmax)
                 zmax = (sph_real)p->z[i];
-            left |= particle_left(run, i);
+            left |= limits_particle_left(run, i);
         }
     }
     long ncases = 0;
     for (size_t i = (size_t)k->nb; left && i < p->n; i++) {
-        if (particle_left(run, i)) {
+        if (limits_particle_left(run, i)) {
             /* x-periodic: a particle that crossed an end (and not the
              * floor) enters again at the other */
             if (SPH_OPT(run, periodic_x) && p->z[i] > run->zmin_container) {

@@ -50,9 +50,9 @@
 /* The fields the gathering search reads, in list order: for a list in
  * storage order the particle arrays themselves, for the rest (and every
  * field of a list out of order) copies. views_plan points the cell lists'
- * views at them and says whether any copy is due; views_copy makes the
- * copies, called inside a parallel region (each kind's list in the
- * threads' shares: shares.h), after the fields are final. */
+ * views at them; views_copy makes the copies where any are due, called
+ * inside a parallel region (each kind's list in the threads' shares:
+ * shares.h), after the fields are final. */
 static int FORCE_FN(views_copies)(const struct sph_run *run, int kind)
 {
     const struct sph_particles *p = &run->p;
@@ -69,7 +69,7 @@ static int FORCE_FN(views_copies)(const struct sph_run *run, int kind)
     return FORCE_GATHERING_SEARCH && copies;
 }
 
-static int FORCE_FN(views_plan)(struct sph_run *run)
+static void FORCE_FN(views_plan)(struct sph_run *run)
 {
 #if FORCE_GATHERING_SEARCH
     const struct sph_particles *p = &run->p;
@@ -85,8 +85,9 @@ static int FORCE_FN(views_plan)(struct sph_run *run)
         FORCE_INPUTS(FORCE_VIEW_ALIAS, _)
 #undef FORCE_VIEW_ALIAS
     }
+#else
+    (void)run;
 #endif
-    return FORCE_FN(views_copies)(run, KIND_BOUNDARY) || FORCE_FN(views_copies)(run, KIND_FLUID);
 }
 
 static void FORCE_FN(views_copy)(struct sph_run *run)
