@@ -16,6 +16,7 @@
 struct force_ctx {
     sph_real visc_dt;
     struct pair_batch batch;
+    struct pair_batch walls; /* the wall pairs', where the body has them (force_sweep.h) */
 };
 
 /* p/rho^2 of particles [a, b); in the non-record builds also the sums
@@ -91,11 +92,15 @@ static void interaction_after(struct sph_run *run)
 #define FORCE_INPUTS PAIR_REPULSIVE_INPUTS
 #define FORCE_TERMS pair_repulsive_terms
 #define FORCE_WALLS pair_repulsive_walls
+#define FORCE_WALL_TERMS pair_repulsive_wall_batch
+#define FORCE_WALL_INPUT PAIR_REPULSIVE_WALL_INPUT
 #include "pair/force_sweep.h"
 #undef FORCE_BODY
 #undef FORCE_INPUTS
 #undef FORCE_TERMS
 #undef FORCE_WALLS
+#undef FORCE_WALL_TERMS
+#undef FORCE_WALL_INPUT
 
 void interaction_forces(struct sph_run *run)
 {
@@ -103,6 +108,8 @@ void interaction_forces(struct sph_run *run)
     ctx.visc_dt = run->visc_dt;
     ctx.batch.n = 0;
     ctx.batch.given_dr = 0;
+    ctx.batch.walls = 0;
+    ctx.walls.n = 0;
 #define FORCE_RUN(NAME, name)                                                                     \
     force_views_plan_##name(run);                                                                 \
     force_sweep_##name(run, &ctx);

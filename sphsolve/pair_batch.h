@@ -39,6 +39,9 @@ struct pair_batch {
     /* 1 while the batch holds pairs seen across the x-periodic seam: their
      * separations (drx, drz) come from the search, not from the positions */
     int given_dr;
+    /* 1 for a batch of pairs of a boundary and a fluid particle only, which
+     * the body treats apart (pair/force_sweep.h: FORCE_WALL_TERMS) */
+    int walls;
     /* slack: the search stores whole vectors (pair_search.h) */
     _Alignas(64) int i[SPH_BATCH_CAP + 8];
     _Alignas(64) int j[SPH_BATCH_CAP + 8];

@@ -31,6 +31,11 @@
  *                              then required; every thread has its own)
  *   SWEEP_FLUID_ONLY           (optional) the body ignores pairs with a
  *                              boundary particle: they need not be found
+ *   SWEEP_WALL_BATCH_OF(ctx)   (optional) a second batch of the context, for
+ *                              the pairs of a boundary and a fluid particle
+ *                              (in the default build's strips: the body
+ *                              treats them apart); drained at the row's
+ *                              end after the first
  * and, for either form, optionally
  *   SWEEP_BEFORE(run) / SWEEP_AFTER(run): run by every thread of the
  *     sweep's region, each on its own part, before the first pair (all
@@ -111,6 +116,19 @@
     } while (0)
 #else
 #define SWEEP_DRAIN(run, ctx) ((void)0)
+#endif
+/* the batch of the pairs of a kind-k1 and a kind-k2 particle, and the
+ * drain of the second batch */
+#ifdef SWEEP_WALL_BATCH_OF
+#define SWEEP_BATCH_FOR(ctx, k1, k2) ((k1) != (k2) ? SWEEP_WALL_BATCH_OF(ctx) : SWEEP_BATCH_OF(ctx))
+#define SWEEP_DRAIN_WALLS(run, ctx)                                                               \
+    do {                                                                                          \
+        if (SWEEP_WALL_BATCH_OF(ctx)->n > 0)                                                      \
+            SWEEP_BATCH(run, ctx, SWEEP_WALL_BATCH_OF(ctx));                                      \
+    } while (0)
+#else
+#define SWEEP_BATCH_FOR(ctx, k1, k2) SWEEP_BATCH_OF(ctx)
+#define SWEEP_DRAIN_WALLS(run, ctx) ((void)0)
 #endif
 
 #define SWEEP_CAT2(a, b) a##b
@@ -401,9 +419,9 @@ static inline void sweep_wait_row(atomic_int *done, int r)
                       (b)->i + (b)->n, (b)->j + (b)->n)
 #define SWEEP_SEARCH_RANGE_DEFAULT
 #endif
-#define SWEEP_SEARCH(i, k2, j0, j1)                                                               \
+#define SWEEP_SEARCH(i, k1, k2, j0, j1)                                                           \
     do {                                                                                          \
-        struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);                                              \
+        struct pair_batch *b_ = SWEEP_BATCH_FOR(ctx, k1, k2);                                     \
         for (int jc_ = (j0); jc_ < (j1); jc_ += SPH_BATCH_CAP) {                                  \
             const int je_ = (j1) - jc_ < SPH_BATCH_CAP ? (j1) : jc_ + SPH_BATCH_CAP;              \
             if (b_->n + (je_ - jc_) > SPH_BATCH_CAP)                                              \
@@ -445,21 +463,28 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
                     const int j0 = k2 == k1 ? ii + 1 : k1 == KIND_BOUNDARY ? st2[a] : st2[a + 1];
                     const int j1 = st2[east + 1];
                     const int j2 = up ? st2[nw] : 0, j3 = up ? st2[ne + 1] : 0;
-#ifdef SWEEP_SEARCH_RANGE2
-                    /* both stretches in one search, where the batch has room */
+                    /* both stretches at once (in one search where the
+                     * includer has one), where the batch has room: the
+                     * batches run at the same points in every build, which
+                     * matters where two batches take a particle's terms
+                     * (SWEEP_WALL_BATCH_OF) */
                     const int len = (j1 - j0) + (j3 - j2);
                     if (len <= SPH_BATCH_CAP) {
                         if (len == 0)
                             continue;
-                        struct pair_batch *b_ = SWEEP_BATCH_OF(ctx);
+                        struct pair_batch *b_ = SWEEP_BATCH_FOR(ctx, k1, k2);
                         if (b_->n + len > SPH_BATCH_CAP)
                             SWEEP_BATCH(run, ctx, b_);
+#ifdef SWEEP_SEARCH_RANGE2
                         b_->n += SWEEP_SEARCH_RANGE2(run, b_, k2, j0, j1, j2, j3, i, xi_, zi_);
+#else
+                        b_->n += SWEEP_SEARCH_RANGE(run, b_, k2, j0, j1, i, xi_, zi_);
+                        b_->n += SWEEP_SEARCH_RANGE(run, b_, k2, j2, j3, i, xi_, zi_);
+#endif
                         continue;
                     }
-#endif
-                    SWEEP_SEARCH(i, k2, j0, j1);
-                    SWEEP_SEARCH(i, k2, j2, j3);
+                    SWEEP_SEARCH(i, k1, k2, j0, j1);
+                    SWEEP_SEARCH(i, k1, k2, j2, j3);
                 }
             }
         }
@@ -538,6 +563,7 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
             SWEEP_CAT(SWEEP_NAME, _strips)(run, tctx, r);                                         \
             /* the row's sums complete before it is marked done */                               \
             SWEEP_DRAIN(run, tctx);                                                               \
+            SWEEP_DRAIN_WALLS(run, tctx);                                                         \
             atomic_store_explicit(&done[r], 1, memory_order_release);                             \
         }                                                                                         \
     } while (0)
@@ -608,6 +634,8 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #endif
 #undef SWEEP_FIND
 #undef SWEEP_DRAIN
+#undef SWEEP_DRAIN_WALLS
+#undef SWEEP_BATCH_FOR
 #undef SWEEP_NEIGHBOUR
 #undef SWEEP_ROW
 #undef SWEEP_SELF

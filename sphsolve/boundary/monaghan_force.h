@@ -65,23 +65,32 @@ SPH_PAIR_FN void monaghan_force(const struct sph_params *k, const struct monagha
     const sph_real drx_p = (sph_real)(drx - psi * b->xn), drz_p = (sph_real)(drz - psi * b->zn);
     const sph_real xi = drx_p * b->xt + drz_p * b->zt;
     const sph_real delta = xi > 0 ? b->d_next : b->d_prev;
-    const sph_real q = psi > 0   ? psi * k->one_over_2h
-                       : psi < 0 ? R(0.2) * r_fabs(psi) * k->one_over_2h
-                                 : k->h * R(1.0e-3) * k->one_over_2h;
-    const int reach = q < R(1.0) && psi > 0 && r_fabs(xi) < delta;
+    /* every comparison and every choice's value formed, then selections: a
+     * comparison or a load only in a branch not taken keeps the branch (it
+     * could trap where the branch would not), and the pass over a batch's
+     * wall pairs is then not vectorised */
+    const int ahead = psi > 0, behind = psi < 0;
+    const sph_real q_ahead = psi * k->one_over_2h;
+    const sph_real q_behind = R(0.2) * r_fabs(psi) * k->one_over_2h;
+    const sph_real q_on = k->h * R(1.0e-3) * k->one_over_2h;
+    const sph_real q = ahead ? q_ahead : behind ? q_behind : q_on;
+    const int reach = (q < R(1.0)) & ahead & (r_fabs(xi) < delta);
     const sph_real un = dux * b->xn + duz * b->zn;
+    const int receding = un > 0;
     const sph_real app_out =
         (R(0.01) * cs_f * cs_f * k->one_over_beta_coef2 - cs_f * un * k->one_over_beta_coef) *
         k->one_over_h;
     const sph_real app_in = R(0.01) * (cs_f * cs_f * k->one_over_beta_coef2) * k->one_over_h;
-    const sph_real app = un > 0 ? app_out : app_in;
+    const sph_real app = receding ? app_out : app_in;
     const sph_pos depth = R(1.0) - b->z / k->h_swl;
     const sph_real eps_d = (sph_real)(depth < 0 ? -depth : depth);
     const sph_real dyn = (b->u * b->u + b->w * b->w) / (R(2.0) * r_fabs(k->grz) * k->h_swl);
-    const sph_real eps_z = eps_d > R(1.0) - R(0.02) ? R(1.0)
-                           : z_f > k->h_swl        ? R(0.02) + dyn
-                                                   : R(0.02) + eps_d + dyn;
-    const sph_real eps_dyn = un > 0 ? R(0.0) : r_min(R(1.0), R(40.) * r_fabs(un) / k->cs0);
+    const int deep = eps_d > R(1.0) - R(0.02), above = z_f > k->h_swl;
+    const sph_real eps_z = deep    ? R(1.0)
+                           : above ? R(0.02) + dyn
+                                   : R(0.02) + eps_d + dyn;
+    const sph_real eps_fast = r_min(R(1.0), R(40.) * r_fabs(un) / k->cs0);
+    const sph_real eps_dyn = receding ? R(0.0) : eps_fast;
     const sph_real appc = app * (eps_z + eps_dyn);
     const sph_real facp = R(0.5) * (R(1.) + monaghan_cos(k->pi * r_fabs(xi) / delta)) *
                           (appc * (R(1.0) - q) / r_sqrt(q));

@@ -30,9 +30,17 @@
     X(a, VI, PVOL, I, grad)                                                                       \
     X(a, VJ, PVOL, J, grad)
 
-/* All terms of one pair; returns v.r/(r^2 + eta^2) of a receding pair for
- * the time step (0 for approaching pairs: they cannot raise the maximum,
- * which starts at 0). */
+/* v.r/(r^2 + eta^2) of a receding pair for the time step (0 for
+ * approaching pairs: they cannot raise the maximum, which starts at 0) */
+SPH_PAIR_FN sph_real pair_receding_rate(const struct sph_params *k, sph_pos drx, sph_pos drz,
+                                        sph_real rr2, sph_real dux, sph_real duz)
+{
+    const sph_real dot = (sph_real)(drx * dux + drz * duz);
+    const sph_real vdt = dot / (rr2 + k->eta2);
+    return dot > 0 ? vdt : R(0.0);
+}
+
+/* All terms of one pair; returns its pair_receding_rate. */
 SPH_PAIR_FN sph_real pair_dynamic_terms(const struct sph_params *k, int tensile, int viscosity,
                                         const struct pair_geom *g, struct pair_io *c)
 {
@@ -41,9 +49,7 @@ SPH_PAIR_FN sph_real pair_dynamic_terms(const struct sph_params *k, int tensile,
         gradients_term(g, c);
     const struct pair_work visc = viscosity_term(k, viscosity, g, c);
     rates_term(g, c, p_v, visc);
-    const sph_real dot = (sph_real)(g->drx * PAIR_IN(c, DUX) + g->drz * PAIR_IN(c, DUZ));
-    const sph_real vdt = dot / (g->rr2 + k->eta2);
-    return dot > 0 ? vdt : R(0.0);
+    return pair_receding_rate(k, g->drx, g->drz, g->rr2, PAIR_IN(c, DUX), PAIR_IN(c, DUZ));
 }
 
 #endif

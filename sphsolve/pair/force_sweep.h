@@ -8,6 +8,16 @@
  *   FORCE_WALLS    void FORCE_WALLS(run, b): rewrites the terms of some pairs
  *                  of the batch after the vectorised pass (a part of the body
  *                  that is not worth vectorising: the repulsive walls)
+ *   FORCE_WALL_TERMS  sph_real FORCE_WALL_TERMS(run, b, vdt): the terms of a
+ *                  batch of pairs of a boundary and a fluid particle only,
+ *                  which the body treats apart (the repulsive walls): the
+ *                  x and z accelerations of each pair's fluid particle into
+ *                  rows 0 and 1 of ti (its only terms), given grad W as
+ *                  the fluid particle sees it in frx, frz; returns the
+ *                  running maximum of v.r/(r^2 + eta^2). The default
+ *                  build's strips then put those pairs in a batch of their
+ *                  own, and search them for fewer inputs:
+ *   FORCE_WALL_INPUT(in) (with it) 1 for the inputs (IN_*) its pairs read
  *   FORCE_BEFORE(run), FORCE_AFTER(run): the includer's passes before and
  *                  after the pairs, each thread on its part, in the sweep's
  *                  region (sweep.h: SWEEP_BEFORE, SWEEP_AFTER); the views'
@@ -39,6 +49,17 @@
 #define FORCE_GATHERING_SEARCH 1
 #else
 #define FORCE_GATHERING_SEARCH 0
+#endif
+/* the wall pairs' batch: the strips' (legacy-exact builds keep every pair
+ * in the sweep's order, in one batch) */
+#if defined(FORCE_WALL_TERMS) && !SPH_LEGACY_EXACT
+#define FORCE_WALL_BATCH 1
+#else
+#define FORCE_WALL_BATCH 0
+#endif
+#ifndef FORCE_WALL_INPUT
+#define FORCE_WALL_INPUT_NONE
+#define FORCE_WALL_INPUT(in) 1
 #endif
 
 /* an input formed with f_j needs the field in list order */
@@ -140,7 +161,8 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
  * pair by pair. Appends the pairs of i with entries [j0, j1) of the
  * kind-k2 lists to b (room for j1 - j0 + SPH_SEARCH_SLACK entries);
  * returns their number. One copy per set of term groups, so that the
- * inputs of groups a run lacks cost no test in the loop. */
+ * inputs of groups a run lacks cost no test in the loop, and one for the
+ * wall pairs' batch (walls: only the inputs FORCE_WALL_INPUT names). */
 #define FORCE_DEFINE_SEARCH(name, GROUPS)                                                         \
     static inline int FORCE_FN(search_##name)(const struct sph_run *run, int k2, int j0, int j1,  \
                                               int j2, int j3,                                     \
@@ -148,12 +170,12 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
     {                                                                                             \
         PAIR_WHEN_DECLARE_GROUPS(run, GROUPS);                                                    \
         return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, tensile, sps, grad,   \
-                                     sound);                                                      \
+                                     sound, 0);                                                   \
     }
 static inline __attribute__((always_inline)) int
 FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2, int j3, int i,
                       sph_pos xi, sph_pos zi, struct pair_batch *b, const int tensile,
-                      const int sps, const int grad, const int sound)
+                      const int sps, const int grad, const int sound, const int walls)
 {
     const struct sph_cells *c = &run->cells;
     const struct sph_particles *p = &run->p;
@@ -168,14 +190,18 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     (void)sps;
     (void)grad;
     (void)sound;
+    (void)walls;
+/* whether the search forms an input */
+#define FORCE_TAKES(name, when) ((when) && (!walls || FORCE_WALL_INPUT(IN_##name)))
     /* per input: i's value, broadcast, and (in locals: the vector stores
      * may alias anything, so pointers read through memory would be
      * reloaded on every iteration) the field read; the batch columns are
      * addressed from the batch itself (one register for all of them) */
 #define FORCE_SETUP(a, name, view, how, when)                                                     \
-    const __m512d FORCE_CAT(vi_, name) = _mm512_set1_pd((when) ? VIEW_VALUE_##view(p, i) : 0);    \
+    const __m512d FORCE_CAT(vi_, name) =                                                          \
+        _mm512_set1_pd(FORCE_TAKES(name, when) ? VIEW_VALUE_##view(p, i) : 0);                    \
     const sph_real *FORCE_CAT(src_, name) =                                                       \
-        FORCE_NEEDS_VIEW_##how && (when) ? v[VIEW_##view] : NULL;                                 \
+        FORCE_NEEDS_VIEW_##how && FORCE_TAKES(name, when) ? v[VIEW_##view] : NULL;                \
     (void)FORCE_CAT(src_, name);                                                                  \
     (void)FORCE_CAT(vi_, name);
     FORCE_INPUTS(FORCE_SETUP, _)
@@ -193,7 +219,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 #define FORCE_PUT_J(name) PUT(b->in[IN_##name], FIELD(FORCE_CAT(src_, name)))
 #define FORCE_PUT_I(name) _mm512_storeu_pd(b->in[IN_##name] + n, FORCE_CAT(vi_, name))
 #define FORCE_PUT(a, name, view, how, when)                                                       \
-    if (when)                                                                                     \
+    if (FORCE_TAKES(name, when))                                                                  \
         FORCE_PUT_##how(name);
     /* the two stretches [j0, j1) and [j2, j3), one setup */
     for (int stretch = 0; stretch < 2; stretch++) {
@@ -222,14 +248,27 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 #undef FORCE_PUT_I
 #undef PUT
 #undef FIELD
+#undef FORCE_TAKES
     return n - n0;
 }
 PAIR_GROUP_SETS(FORCE_DEFINE_SEARCH)
 #undef FORCE_DEFINE_SEARCH
+#if FORCE_WALL_BATCH
+static inline int FORCE_FN(search_walls)(const struct sph_run *run, int k2, int j0, int j1, int j2,
+                                         int j3, int i, sph_pos xi, sph_pos zi,
+                                         struct pair_batch *b)
+{
+    return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, 0, 0, 0, 0, 1);
+}
+#endif
 
 static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, int j1, int j2,
                                    int j3, int i, sph_pos xi, sph_pos zi, struct pair_batch *b)
 {
+#if FORCE_WALL_BATCH
+    if (b->walls)
+        return FORCE_FN(search_walls)(run, k2, j0, j1, j2, j3, i, xi, zi, b);
+#endif
     const unsigned groups = pair_term_groups(SPH_OPT(run, viscosity));
 #define FORCE_SEARCH_CALL(name, GROUPS)                                                           \
     if (groups == (GROUPS))                                                                       \
@@ -312,6 +351,78 @@ static inline int FORCE_FN(search)(const struct sph_run *run, int k2, int j0, in
     }
 SPH_KERNEL_LIST(SPH_OPTION_EACH, FORCE_DEFINE_TERMS)
 #undef FORCE_DEFINE_TERMS
+
+#if FORCE_WALL_BATCH
+/* The wall pairs' kernel pass: grad W as each pair's fluid particle sees
+ * it (with KGC its L times grad W, as the terms pass keeps it for
+ * FORCE_WALLS), into frx, frz; one copy per kernel */
+#define FORCE_GRADS_PASS(KFN, KGC)                                                                \
+    do {                                                                                          \
+        _Pragma("omp simd") for (int q = 0; q < n; q++)                                           \
+        {                                                                                         \
+            const sph_pos drx = b->drx[q], drz = b->drz[q];                                       \
+            const sph_real rr2 = (sph_real)(drx * drx + drz * drz);                               \
+            sph_real w, fx, fz, gx, gz;                                                           \
+            KFN(k, rr2, drx, drz, &w, &fx, &fz);                                                  \
+            if (KGC) {                                                                            \
+                kgc_apply(&run->p, b->j[q] < k->nb ? b->i[q] : b->j[q], fx, fz, &gx, &gz);       \
+            } else {                                                                              \
+                gx = fx;                                                                          \
+                gz = fz;                                                                          \
+            }                                                                                     \
+            b->frx[q] = gx;                                                                       \
+            b->frz[q] = gz;                                                                       \
+        }                                                                                         \
+    } while (0)
+#define FORCE_DEFINE_GRADS(KNAME, kname)                                                          \
+    static void FORCE_FN(FORCE_CAT(grads_, kname))(const struct sph_run *run,                     \
+                                                   struct pair_batch *b)                          \
+    {                                                                                             \
+        const struct sph_params *k = &run->par;                                                   \
+        const int n = (b->n + 7) & ~7;                                                            \
+        if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC)                             \
+            FORCE_GRADS_PASS(kernel_##kname, 1);                                                  \
+        else                                                                                      \
+            FORCE_GRADS_PASS(kernel_##kname, 0);                                                  \
+    }
+SPH_KERNEL_LIST(SPH_OPTION_EACH, FORCE_DEFINE_GRADS)
+#undef FORCE_DEFINE_GRADS
+#undef FORCE_GRADS_PASS
+
+static void FORCE_FN(grads)(const struct sph_run *run, struct pair_batch *b)
+{
+#define FORCE_KERNEL_CALL(KNAME, kname)                                                           \
+    FORCE_FN(FORCE_CAT(grads_, kname))(run, b);                                                   \
+    return;
+    switch (SPH_OPT(run, kernel)) {
+        SPH_KERNEL_LIST(SPH_OPTION_CASE, FORCE_KERNEL_CALL)
+    }
+#undef FORCE_KERNEL_CALL
+}
+
+/* The wall pairs' accelerations (FORCE_WALL_TERMS) into their fluid
+ * particles' sums, pair after pair in the order found: lanes 0 and 1 of
+ * the records (ax, az: pair_records.h), or the arrays themselves */
+static void FORCE_FN(wall_apply)(struct sph_run *run, const struct pair_batch *b)
+{
+    const int nb = run->par.nb;
+#if SPH_PAIR_RECORDS
+    double *acc = run->cells.acc;
+    const size_t width = (size_t)run->cells.acc_width;
+#endif
+    for (int q = 0; q < b->n; q++) {
+        const int f = b->j[q] < nb ? b->i[q] : b->j[q];
+#if SPH_PAIR_RECORDS
+        double *a = acc + (size_t)f * width;
+        a[0] += b->ti[0][q];
+        a[1] += b->ti[1][q];
+#else
+        run->p.ax[f] += b->ti[0][q];
+        run->p.az[f] += b->ti[1][q];
+#endif
+    }
+}
+#endif
 
 static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b, sph_real vdt)
 {
@@ -403,6 +514,15 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
         for (int f = 0; f < PAIR_INPUTS; f++)
             b->in[f][q] = b->in[f][b->n - 1];
     }
+#if FORCE_WALL_BATCH
+    if (b->walls) {
+        FORCE_FN(grads)(run, b);
+        ctx->visc_dt = FORCE_WALL_TERMS(run, b, ctx->visc_dt);
+        FORCE_FN(wall_apply)(run, b);
+        b->n = 0;
+        return;
+    }
+#endif
     ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
 #ifdef FORCE_WALLS
     FORCE_WALLS(run, b);
@@ -431,9 +551,14 @@ static void FORCE_FN(before)(struct sph_run *run)
 #define SWEEP_NAME FORCE_FN(sweep)
 #define SWEEP_BATCH FORCE_FN(batch)
 #define SWEEP_CTX_TYPE struct force_ctx
-#define SWEEP_CTX_INIT(run, c) ((c)->visc_dt = 0, (c)->batch.n = 0, (c)->batch.given_dr = 0)
+#define SWEEP_CTX_INIT(run, c)                                                                    \
+    ((c)->visc_dt = 0, (c)->batch.n = 0, (c)->batch.given_dr = 0, (c)->batch.walls = 0,           \
+     (c)->walls.n = 0, (c)->walls.given_dr = 0, (c)->walls.walls = 1)
 #define SWEEP_CTX_MERGE(run, ctx, c) ((ctx)->visc_dt = r_max((c)->visc_dt, (ctx)->visc_dt))
 #define SWEEP_BATCH_OF(ctx) (&(ctx)->batch)
+#if FORCE_WALL_BATCH
+#define SWEEP_WALL_BATCH_OF(ctx) (&(ctx)->walls)
+#endif
 #if FORCE_GATHERING_SEARCH
 #define SWEEP_SEARCH_RANGE(run, b, k2, j0, j1, i, xi, zi)                                         \
     FORCE_FN(search)(run, k2, j0, j1, 0, 0, i, xi, zi, b)
@@ -451,6 +576,9 @@ static void FORCE_FN(before)(struct sph_run *run)
 #undef SWEEP_CTX_INIT
 #undef SWEEP_CTX_MERGE
 #undef SWEEP_BATCH_OF
+#ifdef SWEEP_WALL_BATCH_OF
+#undef SWEEP_WALL_BATCH_OF
+#endif
 #undef SWEEP_SEARCH_RANGE
 #undef SWEEP_SEARCH_RANGE2
 
@@ -460,6 +588,11 @@ static void FORCE_FN(before)(struct sph_run *run)
 #undef FORCE_VISC_CASE_YES
 #undef FORCE_VISC_CASE_NO
 #undef FORCE_GATHERING_SEARCH
+#undef FORCE_WALL_BATCH
+#ifdef FORCE_WALL_INPUT_NONE
+#undef FORCE_WALL_INPUT
+#undef FORCE_WALL_INPUT_NONE
+#endif
 #undef FORCE_NEEDS_VIEW_SUB
 #undef FORCE_NEEDS_VIEW_ADD
 #undef FORCE_NEEDS_VIEW_J
