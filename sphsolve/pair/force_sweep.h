@@ -217,7 +217,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 #define FORCE_PUT_ADD(name)                                                                       \
     PUT(b->in[IN_##name], _mm512_add_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
 #define FORCE_PUT_J(name) PUT(b->in[IN_##name], FIELD(FORCE_CAT(src_, name)))
-#define FORCE_PUT_I(name) _mm512_storeu_pd(b->in[IN_##name] + n, FORCE_CAT(vi_, name))
+#define FORCE_PUT_I(name) ((void)0) /* after the loop */
 #define FORCE_PUT(a, name, view, how, when)                                                       \
     if (FORCE_TAKES(name, when))                                                                  \
         FORCE_PUT_##how(name);
@@ -234,13 +234,32 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
             const __m256i vj =
                 _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
             _mm256_storeu_si256((__m256i *)(b->j + n), vj);
-            _mm256_storeu_si256((__m256i *)(b->i + n), vi);
             PUT(b->drx, dx);
             PUT(b->drz, dz);
             FORCE_INPUTS(FORCE_PUT, _)
             n += __builtin_popcount(m);
         }
     }
+    /* i and its own inputs (how I) are the same for every pair found:
+     * written once over them, whole vectors (the batch has the slack),
+     * not on every candidate vector with a pair */
+#define FORCE_FILL_SUB(name)
+#define FORCE_FILL_ADD(name)
+#define FORCE_FILL_J(name)
+#define FORCE_FILL_I(name) _mm512_storeu_pd(b->in[IN_##name] + q, FORCE_CAT(vi_, name));
+#define FORCE_FILL(a, name, view, how, when)                                                      \
+    if (FORCE_TAKES(name, when)) {                                                                \
+        FORCE_FILL_##how(name)                                                                    \
+    }
+    for (int q = n0; q < n; q += 8) {
+        _mm256_storeu_si256((__m256i *)(b->i + q), vi);
+        FORCE_INPUTS(FORCE_FILL, _)
+    }
+#undef FORCE_FILL
+#undef FORCE_FILL_SUB
+#undef FORCE_FILL_ADD
+#undef FORCE_FILL_J
+#undef FORCE_FILL_I
 #undef FORCE_PUT
 #undef FORCE_PUT_SUB
 #undef FORCE_PUT_ADD
