@@ -169,12 +169,8 @@ static int FORCE_FN(nviews)(const struct sph_run *run)
                                               int i, sph_pos xi, sph_pos zi, struct pair_batch *b) \
     {                                                                                             \
         PAIR_WHEN_DECLARE_GROUPS(run, GROUPS);                                                    \
-        /* the tensile correction's input a constant too */                                       \
-        if (tensile)                                                                              \
-            return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, 1, sps, grad,     \
-                                         sound, 0);                                               \
-        return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, 0, sps, grad, sound,  \
-                                     0);                                                          \
+        return FORCE_FN(search_body)(run, k2, j0, j1, j2, j3, i, xi, zi, b, tensile, sps, grad,   \
+                                     sound, 0);                                                   \
     }
 static inline __attribute__((always_inline)) int
 FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2, int j3, int i,
