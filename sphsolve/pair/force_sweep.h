@@ -209,6 +209,19 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 
     const int n0 = b->n;
     int n = n0;
+    /* i and its own inputs (how I) are the same for every pair found: with
+     * two or more own inputs (the SPS terms' m_i and V_i) written once over
+     * the pairs after the loop, whole vectors (the batch has the slack),
+     * instead of on every candidate vector with a pair; with fewer the
+     * stores saved do not pay for the second loop (measured: Case3 0.979,
+     * Case1 1.017 when both fill) */
+#define FORCE_IS_I_SUB 0
+#define FORCE_IS_I_ADD 0
+#define FORCE_IS_I_J 0
+#define FORCE_IS_I_I 1
+#define FORCE_COUNT_OWN(a, name, view, how, when) +(FORCE_IS_I_##how && FORCE_TAKES(name, when))
+    const int fill_after = (0 FORCE_INPUTS(FORCE_COUNT_OWN, _)) >= 2;
+#undef FORCE_COUNT_OWN
 /* the accepted lanes of x, stored from entry n of dst */
 #define PUT(dst, x) _mm512_storeu_pd((dst) + n, _mm512_maskz_compress_pd(m, x))
 #define FIELD(f) _mm512_maskz_loadu_pd(valid, (f) + jj)
@@ -217,7 +230,9 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 #define FORCE_PUT_ADD(name)                                                                       \
     PUT(b->in[IN_##name], _mm512_add_pd(FORCE_CAT(vi_, name), FIELD(FORCE_CAT(src_, name))))
 #define FORCE_PUT_J(name) PUT(b->in[IN_##name], FIELD(FORCE_CAT(src_, name)))
-#define FORCE_PUT_I(name) ((void)0) /* after the loop */
+#define FORCE_PUT_I(name)                                                                         \
+    if (!fill_after)                                                                              \
+        _mm512_storeu_pd(b->in[IN_##name] + n, FORCE_CAT(vi_, name));
 #define FORCE_PUT(a, name, view, how, when)                                                       \
     if (FORCE_TAKES(name, when))                                                                  \
         FORCE_PUT_##how(name);
@@ -234,15 +249,14 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
             const __m256i vj =
                 _mm256_maskz_compress_epi32(m, _mm256_maskz_loadu_epi32(valid, list + jj));
             _mm256_storeu_si256((__m256i *)(b->j + n), vj);
+            if (!fill_after)
+                _mm256_storeu_si256((__m256i *)(b->i + n), vi);
             PUT(b->drx, dx);
             PUT(b->drz, dz);
             FORCE_INPUTS(FORCE_PUT, _)
             n += __builtin_popcount(m);
         }
     }
-    /* i and its own inputs (how I) are the same for every pair found:
-     * written once over them, whole vectors (the batch has the slack),
-     * not on every candidate vector with a pair */
 #define FORCE_FILL_SUB(name)
 #define FORCE_FILL_ADD(name)
 #define FORCE_FILL_J(name)
@@ -251,7 +265,7 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     if (FORCE_TAKES(name, when)) {                                                                \
         FORCE_FILL_##how(name)                                                                    \
     }
-    for (int q = n0; q < n; q += 8) {
+    for (int q = n0; fill_after && q < n; q += 8) {
         _mm256_storeu_si256((__m256i *)(b->i + q), vi);
         FORCE_INPUTS(FORCE_FILL, _)
     }
@@ -260,6 +274,10 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
 #undef FORCE_FILL_ADD
 #undef FORCE_FILL_J
 #undef FORCE_FILL_I
+#undef FORCE_IS_I_SUB
+#undef FORCE_IS_I_ADD
+#undef FORCE_IS_I_J
+#undef FORCE_IS_I_I
 #undef FORCE_PUT
 #undef FORCE_PUT_SUB
 #undef FORCE_PUT_ADD
