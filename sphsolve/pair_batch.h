@@ -27,8 +27,9 @@
 #define SPH_BATCH_INPUTS 13
 #define SPH_BATCH_TERMS 14
 
-/* 128 pairs: 27 KB, which stays in the first-level cache together with the
- * particles a row of cells touches */
+/* 128 pairs: about 50 KB with every row, of which a run touches the rows of
+ * its terms (Case3: about 40 KB); 64 pairs measured 4 % slower, 256 within
+ * 1 % (tests/bench/RESULTS.md) */
 #define SPH_BATCH_CAP 128
 /* rows of the per-term arrays are padded off a power of two, so that a
  * pair's terms do not all fall into the same few cache sets */
@@ -55,8 +56,6 @@ struct pair_batch {
     /* scratch: the places of the pairs with a boundary particle
      * (boundary/pair_repulsive.h) */
     _Alignas(64) int wall[SPH_BATCH_CAP + 8];
-    /* the records' lanes 8 and 9 of i and j, two per pair (pair/pair_records.h) */
-    _Alignas(64) sph_real hi[2][2 * SPH_BATCH_LD];
 };
 
 #endif

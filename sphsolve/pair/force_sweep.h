@@ -483,7 +483,7 @@ static sph_real FORCE_FN(terms)(const struct sph_run *run, struct pair_batch *b,
         const int hi = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                         \
         pair_lanes_of(NULL, GROUPS, &l);                                                          \
         pair_records_apply(run->cells.acc, b->i, b->j, b->n, &b->ti[0][0], &b->tj[0][0],          \
-                           SPH_BATCH_LD, &l, b->hi[0], b->hi[1], hi);                             \
+                           SPH_BATCH_LD, &l, hi);                                                 \
     }
 #else
 #define FORCE_DEFINE_APPLY(name, GROUPS)                                                          \

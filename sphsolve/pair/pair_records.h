@@ -131,13 +131,14 @@ static inline void pair_records_unpack(double *acc, int width, size_t i0, size_t
  * force_sweep.h). Each block of eight pairs is transposed from the term
  * rows (ti, tj[row x ld], folded: pair_terms.h) into its records in
  * registers, with the signs applied, and added from there. Lanes 8 and 9
- * (hi: the gradients) go through hii and hij (two per pair). acc: the
- * particles' records, width doubles each. The rows are read up to the
+ * (hi: the gradients) are interleaved pair by pair into two vectors per
+ * side, four pairs each, and each pair's two lanes taken from there (in
+ * registers: through memory, a wide store read back narrower at an offset
+ * stalls the load). acc: the particles' records, width doubles each. The rows are read up to the
  * next multiple of eight pairs (they have that slack: SPH_BATCH_LD). */
 static inline __attribute__((always_inline)) void
 pair_records_apply(double *acc, const int *bi, const int *bj, int n, const sph_real *ti,
-                   const sph_real *tj, int ld, const struct pair_lanes *l, sph_real *hii,
-                   sph_real *hij, const int hi)
+                   const sph_real *tj, int ld, const struct pair_lanes *l, const int hi)
 {
     const size_t width = hi ? 16 : 8;
     int cur = bi[0];
@@ -151,19 +152,21 @@ pair_records_apply(double *acc, const int *bi, const int *bj, int n, const sph_r
         }
         pair_transpose8(ri);
         pair_transpose8(rj);
+        /* lanes 8 and 9, interleaved pair by pair: pairs 0-3 in h*[0], 4-7 in h*[1] */
+        __m512d hi_i[2] = {_mm512_setzero_pd(), _mm512_setzero_pd()};
+        __m512d hi_j[2] = {_mm512_setzero_pd(), _mm512_setzero_pd()};
         if (hi) {
-            /* lanes 8 and 9, interleaved pair by pair */
             const __m512i first = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0);
             const __m512i second = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
             for (int side = 0; side < 2; side++) {
                 const sph_real *t = side ? tj : ti;
                 const double *sign = side ? l->sj : l->si;
-                sph_real *h = side ? hij : hii;
+                __m512d *h = side ? hi_j : hi_i;
                 const __m512d a = pair_row8(t + (size_t)l->row[8] * ld, q0, 8, l, sign);
                 const __m512d b = pair_row8(t + (size_t)l->row[9] * ld, q0, 9, l, sign);
                 const __m512d lo = _mm512_unpacklo_pd(a, b), hh = _mm512_unpackhi_pd(a, b);
-                _mm512_storeu_pd(h + 2 * q0, _mm512_permutex2var_pd(lo, first, hh));
-                _mm512_storeu_pd(h + 2 * q0 + 8, _mm512_permutex2var_pd(lo, second, hh));
+                h[0] = _mm512_permutex2var_pd(lo, first, hh);
+                h[1] = _mm512_permutex2var_pd(lo, second, hh);
             }
         }
         const int m = n - q0 < 8 ? n - q0 : 8;
@@ -184,8 +187,9 @@ pair_records_apply(double *acc, const int *bi, const int *bj, int n, const sph_r
         double *aj = acc + (size_t)j * width;                                                     \
         _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), rj[k]));                          \
         if (hi) {                                                                                 \
-            ahi = _mm_add_pd(ahi, _mm_load_pd(hii + 2 * q));                                      \
-            _mm_storeu_pd(aj + 8, _mm_add_pd(_mm_loadu_pd(aj + 8), _mm_load_pd(hij + 2 * q)));    \
+            ahi = _mm_add_pd(ahi, _mm512_extractf64x2_pd(hi_i[(k) / 4], (k) % 4));                \
+            _mm_storeu_pd(aj + 8, _mm_add_pd(_mm_loadu_pd(aj + 8),                                \
+                                             _mm512_extractf64x2_pd(hi_j[(k) / 4], (k) % 4)));    \
         }                                                                                         \
     }
         PAIR_RECORD_ADD(0)
