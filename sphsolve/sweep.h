@@ -109,11 +109,13 @@
 #ifdef SWEEP_BATCH
 #include "pair_batch.h"
 #include "pair_search.h"
-#define SWEEP_DRAIN(run, ctx)                                                                     \
+/* runs batch b if it holds pairs */
+#define SWEEP_DRAIN_BATCH(run, ctx, b)                                                            \
     do {                                                                                          \
-        if (SWEEP_BATCH_OF(ctx)->n > 0)                                                           \
-            SWEEP_BATCH(run, ctx, SWEEP_BATCH_OF(ctx));                                           \
+        if ((b)->n > 0)                                                                           \
+            SWEEP_BATCH(run, ctx, (b));                                                           \
     } while (0)
+#define SWEEP_DRAIN(run, ctx) SWEEP_DRAIN_BATCH(run, ctx, SWEEP_BATCH_OF(ctx))
 #else
 #define SWEEP_DRAIN(run, ctx) ((void)0)
 #endif
@@ -121,11 +123,7 @@
  * drain of the second batch */
 #ifdef SWEEP_WALL_BATCH_OF
 #define SWEEP_BATCH_FOR(ctx, k1, k2) ((k1) != (k2) ? SWEEP_WALL_BATCH_OF(ctx) : SWEEP_BATCH_OF(ctx))
-#define SWEEP_DRAIN_WALLS(run, ctx)                                                               \
-    do {                                                                                          \
-        if (SWEEP_WALL_BATCH_OF(ctx)->n > 0)                                                      \
-            SWEEP_BATCH(run, ctx, SWEEP_WALL_BATCH_OF(ctx));                                      \
-    } while (0)
+#define SWEEP_DRAIN_WALLS(run, ctx) SWEEP_DRAIN_BATCH(run, ctx, SWEEP_WALL_BATCH_OF(ctx))
 #else
 #define SWEEP_BATCH_FOR(ctx, k1, k2) SWEEP_BATCH_OF(ctx)
 #define SWEEP_DRAIN_WALLS(run, ctx) ((void)0)
@@ -634,6 +632,9 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #endif
 #undef SWEEP_FIND
 #undef SWEEP_DRAIN
+#ifdef SWEEP_DRAIN_BATCH
+#undef SWEEP_DRAIN_BATCH
+#endif
 #undef SWEEP_DRAIN_WALLS
 #undef SWEEP_BATCH_FOR
 #undef SWEEP_NEIGHBOUR
