@@ -110,6 +110,8 @@ void interaction_forces(struct sph_run *run)
     ctx.batch.given_dr = 0;
     ctx.batch.walls = 0;
     ctx.walls.n = 0;
+    ctx.walls.given_dr = 0;
+    ctx.walls.walls = 1;
 #define FORCE_RUN(NAME, name)                                                                     \
     force_views_plan_##name(run);                                                                 \
     force_sweep_##name(run, &ctx);

@@ -562,7 +562,10 @@ static void FORCE_FN(batch)(struct sph_run *run, struct force_ctx *ctx, struct p
 #endif
     ctx->visc_dt = FORCE_FN(terms)(run, b, ctx->visc_dt);
 #ifdef FORCE_WALLS
-    FORCE_WALLS(run, b);
+    /* with a wall pairs' batch, only the batches across the x-periodic
+     * seam mix wall pairs with the others */
+    if (!FORCE_WALL_BATCH || b->given_dr)
+        FORCE_WALLS(run, b);
 #endif
     FORCE_FN(apply)(run, b);
     b->n = 0;
