@@ -19,8 +19,13 @@ void io_bodies_write(struct strbuf *sb, const struct sph_bodies_file *b)
         ftn_lr4_line(sb, k->density);
         ftn_lr4_line(sb, k->specific_weight);
         ftn_lr4_line(sb, k->friction);
-        ftn_lr4(sb, k->xc);
-        ftn_lr4_line(sb, k->zc);
+        if (k->centre_double) {
+            ftn_lr8(sb, k->xc_d);
+            ftn_lr8_line(sb, k->zc_d);
+        } else {
+            ftn_lr4(sb, k->xc);
+            ftn_lr4_line(sb, k->zc);
+        }
         ftn_lr4(sb, k->u);
         ftn_lr4(sb, k->w);
         ftn_lr4_line(sb, k->omega);
@@ -44,6 +49,19 @@ static enum sph_status reals(struct ld_reader *r, const char *f1, float *v1, con
         (f3 && (st = ld_f32(r, f3, v3, err))))
         return st;
     ld_end(r);
+    return SPH_OK;
+}
+
+/* the centre's record, in double and in float */
+static enum sph_status centre(struct ld_reader *r, struct sph_body_block *k, struct sph_err *err)
+{
+    enum sph_status st;
+    ld_begin(r);
+    if ((st = ld_f64(r, "Box_XC", &k->xc_d, err)) || (st = ld_f64(r, "Box_ZC", &k->zc_d, err)))
+        return st;
+    ld_end(r);
+    k->xc = (float)k->xc_d;
+    k->zc = (float)k->zc_d;
     return SPH_OK;
 }
 
@@ -72,7 +90,7 @@ enum sph_status io_bodies_read(const char *text, size_t len, const char *name,
             (st = ld_line_f32(&r, "cylinderDensity", &k->density, err)) ||
             (st = ld_line_f32(&r, "FB_SpecificWeight", &k->specific_weight, err)) ||
             (st = ld_line_f32(&r, "friction_coeff", &k->friction, err)) ||
-            (st = reals(&r, "Box_XC", &k->xc, "Box_ZC", &k->zc, NULL, NULL, err)) ||
+            (st = centre(&r, k, err)) ||
             (st = reals(&r, "bigU", &k->u, "bigW", &k->w, "bigOmega", &k->omega, err)) ||
             (st = ld_line_int(&r, "nb_FB", &k->last, err)))
             break;

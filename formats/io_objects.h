@@ -79,6 +79,11 @@ struct sph_body_block {
     float xdim, zdim;
     float density, specific_weight, friction;
     float xc, zc;
+    /* the centre as read in double (the legacy solver reads it in its
+     * position precision); written in double where centre_double is set
+     * (Floating_Bodies.RESTART of a run in double positions) */
+    double xc_d, zc_d;
+    int centre_double;
     float u, w, omega;
     int last; /* 1-based index of the body's last particle */
 };

@@ -22,6 +22,8 @@ set(SPH_SOLVER_SOURCES
     objects/gate.c
     objects/paddle.c
     objects/wedge.c
+    objects/body.c
+    riemann/riemann_sweep.c
     filter/filter_shepard.c
     filter/filter_mls.c
     vorticity/vorticity.c
@@ -32,6 +34,7 @@ set(SPH_SOLVER_SOURCES
     integrator/symplectic.c
     integrator/verlet.c
     integrator/beeman.c
+    integrator/conservative.c
     energy.c
     output.c
     resume.c

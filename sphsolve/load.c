@@ -16,6 +16,8 @@
 #include "io_restart.h"
 #include "boundary/normals.h"
 #include "io_normals.h"
+#include "integrator/integrator.h"
+#include "objects/body.h"
 #include "objects/objects.h"
 #include "objects/paddle.h"
 #include "io_paddle_motion.h"
@@ -120,6 +122,28 @@ static enum sph_status check_indat(const struct indat_ctx *x, const struct sph_i
                         err);
     if (!isfinite(d->viscos_val) || d->viscos_val < 0)
         return bad_real(x, "viscos_val", "a viscosity >= 0", d->viscos_val, err);
+    if (d->iRiemannSolver != 0) {
+        /* what the legacy generator lets the Riemann formulations run with */
+        if (d->iBC != 1)
+            return bad_int(x, "iBC",
+                           "1 (repulsive boundaries: the Riemann formulations run with them)",
+                           d->iBC, err);
+        if (d->i_algorithm != 1 && d->i_algorithm != 3)
+            return bad_int(x, "i_algorithm",
+                           "1 (predictor-corrector) or 3 (symplectic) with a Riemann solver",
+                           d->i_algorithm, err);
+        if (d->i_kernelcorrection != 0)
+            return bad_int(x, "i_kernelcorrection", "0 (none) with a Riemann solver",
+                           d->i_kernelcorrection, err);
+        if (d->i_viscos != 2)
+            return bad_int(x, "i_viscos", "2 (laminar) with a Riemann solver", d->i_viscos, err);
+        if (d->iTVD != 0 && d->iTVD != 1)
+            return bad_int(x, "iTVD", "0 (first order) or 1 (MUSCL with the beta-minmod limiter)",
+                           d->iTVD, err);
+        if (d->iTVD == 1 && !(isfinite(d->beta_lim) && d->beta_lim >= 1 && d->beta_lim <= 2))
+            return bad_real(x, "beta_lim", "a limiter parameter between 1 and 2", d->beta_lim,
+                            err);
+    }
     if (!isfinite(d->trec_ini) || !isfinite(d->dtrec_det) || !isfinite(d->t_sta_det) ||
         !isfinite(d->t_end_det))
         return bad_real(x, "trec_ini", "finite output times", d->trec_ini, err);
@@ -186,6 +210,8 @@ static void take_indat(struct sph_run *run, const struct sph_indat *d)
     k->restart = d->i_restartRun;
     k->vorticity = d->i_vort;
     k->h_swl = d->h_SWL;
+    k->tvd = d->iRiemannSolver != 0 && d->iTVD == 1;
+    k->beta_lim = d->beta_lim;
     k->B = d->B;
     k->gamma = d->gamma;
     k->coef = d->coef;
@@ -422,6 +448,21 @@ out:
     return st;
 }
 
+static int file_exists(const char *path)
+{
+    struct stat sbuf;
+    return stat(path, &sbuf) == 0;
+}
+
+/* whether the case directory holds a file of this name */
+static int file_exists_in(const struct sph_run *run, const char *name)
+{
+    char *path = sph_path_join(run->dir, name);
+    const int e = path && file_exists(path);
+    free(path);
+    return e;
+}
+
 static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
 {
     char *text, *path;
@@ -471,26 +512,41 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
     if (st)
         return st;
 
-    if ((st = read_optional(run, "Floating_Bodies.txt", &text, &len, &path, err)))
+    /* the bodies' state where the last run stopped, on a legacy restart */
+    const char *bodies = run->par.restart >= 1 && run->itime > 0 ? "Floating_Bodies.RESTART"
+                                                                  : "Floating_Bodies.txt";
+    if ((st = read_optional(run, bodies, &text, &len, &path, err)))
         goto out;
+    k->nbfm = 0;
     if (text) {
-        /* only the flag matters until floating bodies exist */
         struct sph_bodies_file b;
         st = io_bodies_read(text, len, path, &b, err);
-        if (!st && b.flag == 1)
-            st = sph_fail(err, SPH_EINPUT,
-                          "%s:1: iopt_FloatingBodies: expected 0 (floating bodies are not "
-                          "implemented yet), got '1'",
-                          path);
-        if (st == SPH_EINPUT && strstr(err->msg, "nbfm:"))
+        if (st == SPH_EINPUT && strstr(err->msg, "nbfm:")) {
             st = SPH_OK; /* a bare flag line is fine */
+            b = (struct sph_bodies_file){0};
+        }
+        if (!st && b.flag == 1 && SPH_OPT(run, riemann) != RIEMANN_CONSERVATIVE)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: iopt_FloatingBodies: floating bodies run with the conservative "
+                          "Riemann formulation (iRiemannSolver = 1) in this version; expected 0, "
+                          "got '1'",
+                          path);
+        if (!st)
+            st = bodies_init(run, &b, path, err);
+        if (!st && run->bodies.n > 0)
+            k->nbfm = run->bodies.nbfm;
         io_bodies_free(&b);
         free(text);
+    } else if (run->par.restart >= 1 && run->itime > 0 && file_exists_in(run, "Floating_Bodies.txt")) {
+        st = sph_fail(err, SPH_EINPUT,
+                      "%s: a restart of a run with floating bodies needs the bodies' state "
+                      "the earlier run wrote (Floating_Bodies.RESTART)",
+                      run->dir);
     }
     free(path);
     if (st)
         return st;
-    k->nbfm = 0;
+    run->moving_objects |= run->bodies.n > 0;
     return SPH_OK;
 out:
     free(path);
@@ -570,12 +626,6 @@ static enum sph_status read_h5_snapshot(const char *h5, const char *path, int nu
         st = io_h5_read(r, i, in, NULL, NULL, err);
     io_h5_reader_close(r);
     return st;
-}
-
-static int file_exists(const char *path)
-{
-    struct stat sbuf;
-    return stat(path, &sbuf) == 0;
 }
 
 /* The particles of IPART (number < 0) or, on a restart, of PART_number; a
@@ -751,6 +801,8 @@ enum sph_status load_case(struct sph_run *run, const char *dir, struct sph_err *
     }
     if ((st = load_particles(run, part, err)))
         return st;
+    if (SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE)
+        conservative_init(run);
     /* Verlet's step before the first is the loaded state (a leapfrog
      * that starts with an Euler-like half) */
     struct sph_particles *p = &run->p;
@@ -773,5 +825,6 @@ void run_free(struct sph_run *run)
     particles_free(&run->p);
     cells_free(&run->cells);
     objects_free(run);
+    bodies_free(run);
     normals_free(run);
 }

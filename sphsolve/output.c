@@ -15,6 +15,7 @@
 #include "io_energy.h"
 #include "io_h5.h"
 #include "io_xdmf.h"
+#include "objects/body.h"
 #include "io_objects.h"
 #include "io_part.h"
 #include "io_restart.h"
@@ -184,13 +185,13 @@ static void part_cols(const struct sph_run *run, const sph_pos *x, const sph_pos
     cols[PART_W] = (struct io_col){.f = w};
     cols[PART_RHO] = (struct io_col){.f = rho};
     cols[PART_P] = (struct io_col){.f = p};
-    cols[PART_M] = (struct io_col){.f = pp->m};
+    cols[PART_M] = (struct io_col){.f = pp->vrho ? pp->vrho : pp->m};
 #else
     cols[PART_U] = (struct io_col){.d = u};
     cols[PART_W] = (struct io_col){.d = w};
     cols[PART_RHO] = (struct io_col){.d = rho};
     cols[PART_P] = (struct io_col){.d = p};
-    cols[PART_M] = (struct io_col){.d = pp->m};
+    cols[PART_M] = (struct io_col){.d = pp->vrho ? pp->vrho : pp->m};
 #endif
 }
 
@@ -345,9 +346,13 @@ static enum sph_status poute(struct sph_run *run, const char *name, int text, st
     st = append_text(run, "DT", &sb, 0, err);
     if (!st) {
         sb_clear(&sb);
-        struct sph_bodies_file b = {.flag = run->par.nbfm > 0, .nbfm = run->par.nbfm};
-        io_bodies_write(&sb, &b);
-        st = write_whole(run, "Floating_Bodies.RESTART", &sb, err);
+        struct sph_bodies_file b;
+        st = bodies_file(run, &b, err);
+        if (!st) {
+            io_bodies_write(&sb, &b);
+            free(b.bodies);
+            st = write_whole(run, "Floating_Bodies.RESTART", &sb, err);
+        }
     }
     sb_free(&sb);
     return st;

@@ -17,9 +17,15 @@
 #define KC_FIELDS(X) X(kc_scale)
 #define KGC_FIELDS(X)                                                                             \
     X(kgc_m11) X(kgc_m12) X(kgc_m21) X(kgc_m22) X(kgc_l11) X(kgc_l12) X(kgc_l21) X(kgc_l22)
+#define CONSERVATIVE_FIELDS(X)                                                                    \
+    X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(avol) X(vol_o) X(vrho_o) X(vrhou_o) X(vrhow_o)     \
+    X(vte_o)
+#define RIEMANN_FIELDS(X)                                                                         \
+    X(g_rho_x) X(g_rho_z) X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z) X(go_rho_x)   \
+    X(go_rho_z) X(go_mu_x) X(go_mu_z) X(go_mw_x) X(go_mw_z) X(go_e_x) X(go_e_z)
 #define OPTIONAL_FIELDS(X)                                                                        \
     SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
-    KGC_FIELDS(X)
+    KGC_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -73,6 +79,12 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC) {
         KGC_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE) {
+        CONSERVATIVE_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, riemann) != RIEMANN_NONE) {
+        RIEMANN_FIELDS(ALLOC)
     }
 #undef ALLOC
     if (bad)

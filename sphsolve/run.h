@@ -43,6 +43,10 @@ struct sph_params {
     int tensile;         /* Gaussian and cubic kernels apply it */
     /* the sub-particle-scale model (SOLVER_SPEC.md §1.3 item 11) */
     sph_real smag, two_thirds, blin_const;
+    /* the Riemann formulations (SOLVER_SPEC.md §9.8): MUSCL reconstruction
+     * (iTVD = 1) with the beta-minmod limiter's beta */
+    int tvd;
+    sph_real beta_lim;
 };
 
 /* Particles, 0-based arrays; particle k of the legacy numbering is [k-1]. */
@@ -81,6 +85,20 @@ struct sph_particles {
      * formed before every force sweep (kernel_correction_kgc.c) */
     sph_real *kgc_m11, *kgc_m12, *kgc_m21, *kgc_m22;
     sph_real *kgc_l11, *kgc_l12, *kgc_l21, *kgc_l22;
+    /* only with the conservative formulation (iRiemannSolver = 1; NULL
+     * otherwise; SOLVER_SPEC.md §2.8): the conserved state of each particle,
+     * its mass V rho (vrho; m stays the loaded mass, for the energies),
+     * momentum V rho u, V rho w and total energy V E with E = rho (e +
+     * |u|^2/2) (etot: E itself), their start-of-step copies, and the rate
+     * of the volume. Their rates reuse ar, ax, az, ate. */
+    sph_real *vrho, *vrhou, *vrhow, *vte, *etot, *avol;
+    sph_real *vol_o, *vrho_o, *vrhou_o, *vrhow_o, *vte_o;
+    /* only with a Riemann formulation: the CSPH gradients (x and z) of the
+     * four fields the MUSCL reconstruction extrapolates (conservative: rho,
+     * rho u, rho w, E), summed by each force sweep (g*) and those of the
+     * sweep before, which the reconstruction reads (go*) */
+    sph_real *g_rho_x, *g_rho_z, *g_mu_x, *g_mu_z, *g_mw_x, *g_mw_z, *g_e_x, *g_e_z;
+    sph_real *go_rho_x, *go_rho_z, *go_mu_x, *go_mu_z, *go_mw_x, *go_mw_z, *go_e_x, *go_e_z;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for
      * memory locality and so that threads write disjoint memory); id[s] is
@@ -200,6 +218,41 @@ struct sph_walls {
     int *prev, *next;            /* the neighbours, 0-based (NORMALS.init) */
 };
 
+/* A floating body (objects/body.c; SOLVER_SPEC.md §9.4): boundary
+ * particles first..last (1-based, case order) moving as one rigid body
+ * under the fluid's forces, the other bodies' and walls' contact forces
+ * and gravity. Its centre in position precision, as the legacy keeps it. */
+struct sph_body {
+    int first, last;
+    sph_real mass, inertia;     /* per unit width */
+    sph_real xdim, zdim, density, specific_weight, friction; /* as read, written back */
+    sph_pos xc, zc, xc_old, zc_old;
+    sph_real u, w, om, u_old, w_old, om_old;
+    sph_real udot, wdot, omdot; /* force, then acceleration, of the last stage */
+    /* the contact friction of the last sweep (boundary/monaghan_body.h) and
+     * the other forces per particle in friction, for the next sweep */
+    sph_real x_fric, z_fric, x_nonfric, z_nonfric;
+    int n_fric;
+};
+
+/* The floating bodies of a run: body b owns particles v[b].first ..
+ * v[b].last, after the prescribed moving boundaries (nbfm of them and the
+ * fixed ones before). Per boundary particle k (case order, 0-based), of_k
+ * its body (-1: none); per body particle k (index k - nbfm) its offset
+ * from the body's centre, and in the default build its share of the
+ * sweep's friction sums (summed per body in case order: deterministic for
+ * any thread count). */
+struct sph_bodies {
+    size_t n;
+    struct sph_body *v;
+    int flag, nbfm; /* Floating_Bodies.txt's first two lines */
+    int *of;
+    sph_pos *xr, *zr;
+    sph_real *fric_x, *fric_z;
+    int *fric_n;
+    sph_real u_parallel_max, one_over_u_parallel_max; /* the friction's sliding threshold */
+};
+
 struct sph_dt_info {
     sph_real dt1, dt2, dt_new; /* of the last variable-time-step call */
 };
@@ -221,6 +274,7 @@ struct sph_run {
     struct sph_cells cells;
     struct sph_objects objects;
     struct sph_walls walls;
+    struct sph_bodies bodies;
 
     /* domain */
     sph_real xmax_container, xmin_container, zmin_container;

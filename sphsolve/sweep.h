@@ -36,6 +36,12 @@
  *                              (in the default build's strips: the body
  *                              treats them apart); drained at the row's
  *                              end after the first
+ * and, for the unbatched form, optionally
+ *   SWEEP_BOUNDARY_PAIRS(run)  an expression: where true, the pairs of two
+ *                              boundary particles too (floating bodies
+ *                              touch walls and each other), in the
+ *                              boundary pass, each cell's boundary list
+ *                              before its fluid list
  * and, for either form, optionally
  *   SWEEP_BEFORE(run) / SWEEP_AFTER(run): run by every thread of the
  *     sweep's region, each on its own part, before the first pair (all
@@ -93,6 +99,17 @@
 #else
 #define SWEEP_AFTER_ALL(run) ((void)0)
 #endif
+
+#ifdef SWEEP_BOUNDARY_PAIRS
+#ifdef SWEEP_BATCH
+#error "sweep.h: SWEEP_BOUNDARY_PAIRS is for the unbatched form (SWEEP_PAIR)"
+#endif
+#define SWEEP_BB(run) (SWEEP_BOUNDARY_PAIRS(run))
+#else
+#define SWEEP_BB(run) 0
+#endif
+/* the first kind of list an origin list of kind k1 pairs with */
+#define SWEEP_K2_FIRST(run, k1) ((k1) == KIND_BOUNDARY && !SWEEP_BB(run) ? KIND_FLUID : KIND_BOUNDARY)
 
 /* the default build's batched sweeps visit the pairs in strips (below) */
 #if defined(SWEEP_BATCH) && !SPH_LEGACY_EXACT
@@ -218,7 +235,8 @@ static void SWEEP_CAT(SWEEP_NAME, _wrap)(struct sph_run *run, SWEEP_CTX_TYPE *ct
         SWEEP_BATCH(run, ctx, b);
     b->given_dr = 1;
 #endif
-    for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : SWEEP_FIRST_KIND; k2 <= KIND_FLUID; k2++) {
+    for (int k2 = k1 == KIND_BOUNDARY ? SWEEP_K2_FIRST(run, k1) : SWEEP_FIRST_KIND; k2 <= KIND_FLUID;
+         k2++) {
         const int *la = c->list[k1] + c->start[k1][a], *lb = c->list[k2] + c->start[k2][bc];
         const int na = c->start[k1][a + 1] - c->start[k1][a];
         const int nb = c->start[k2][bc + 1] - c->start[k2][bc];
@@ -294,8 +312,7 @@ static void SWEEP_CAT(SWEEP_NAME, _seam)(struct sph_run *run, SWEEP_CTX_TYPE *ct
 /* origin cell a against neighbour b: the other kinds, boundary lists first */
 #define SWEEP_NEIGHBOUR(a, b, k1)                                                                 \
     do {                                                                                          \
-        for (int k2_ = (k1) == KIND_BOUNDARY ? KIND_FLUID : KIND_BOUNDARY; k2_ <= KIND_FLUID;     \
-             k2_++)                                                                               \
+        for (int k2_ = SWEEP_K2_FIRST(run, k1); k2_ <= KIND_FLUID; k2_++)                         \
             if (c->start[k2_][(b) + 1] != c->start[k2_][b])                                       \
                 SWEEP_CELLS(a, b, k1, k2_);                                                       \
     } while (0)
@@ -351,11 +368,27 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
     (void)ctx;
     if (na == 0)
         return;
+    const int *la = c->list[k1] + st[j1];
     if (k1 == KIND_BOUNDARY) {
+#ifdef SWEEP_BOUNDARY_PAIRS
+        if (SWEEP_BB(run))
+            for (int ii = 0; ii < na; ii++) {
+                const int i = la[ii];
+                const sph_pos xi = x[i], zi = z[i];
+                SWEEP_I_BEGIN(run, ctx, i);
+                for (int jj = ii + 1; jj < na; jj++) {
+                    const int j = la[jj];
+                    const sph_pos drx = xi - x[j], drz = zi - z[j];
+                    const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+                    if (rr2 < fourh2 && rr2 > R(1.e-18))
+                        SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);
+                }
+                SWEEP_I_END(run, ctx, i);
+            }
+#endif
         SWEEP_CELLS(j1, j1, KIND_BOUNDARY, KIND_FLUID);
         return;
     }
-    const int *la = c->list[k1] + st[j1];
 #ifdef SWEEP_BATCH
     for (int ii = 0; ii < na; ii++) {
         const int i = la[ii];
@@ -620,6 +653,8 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #endif
 }
 
+#undef SWEEP_BB
+#undef SWEEP_K2_FIRST
 #undef SWEEP_BEFORE_ALL
 #undef SWEEP_AFTER_ALL
 #undef SWEEP_CELLS

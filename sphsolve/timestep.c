@@ -73,3 +73,52 @@ sph_real timestep_variable(struct sph_run *run)
     }
     return timestep_finish(run, &all);
 }
+
+sph_real timestep_conservative(struct sph_run *run)
+{
+    const struct sph_particles *p = &run->p;
+    const struct sph_params *k = &run->par;
+    sph_real fa_max = R(-1000.0), cs_max = R(-1000.0);
+    long i_fa = -1;
+    for (size_t i = timestep_first(run); i < p->n; i++) {
+        const sph_real fx = p->ax[i] - p->vrho[i] * k->grx, fz = p->az[i] - p->vrho[i] * k->grz;
+        const sph_real fa = r_sqrt(fx * fx + fz * fz);
+        if (fa >= fa_max) {
+            i_fa = (long)i;
+            fa_max = fa;
+        }
+        if (p->cs[i] >= cs_max)
+            cs_max = p->cs[i];
+    }
+    const struct sph_bodies *bs = &run->bodies;
+    if (bs->n > 0) {
+        /* the bodies' particles, in case order */
+        for (int c = bs->nbfm; c < k->nb; c++) {
+            const size_t i = (size_t)p->slot[c];
+            const sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]);
+            if (fa >= fa_max) {
+                i_fa = (long)i;
+                fa_max = fa;
+            }
+            if (p->cs[i] >= cs_max)
+                cs_max = p->cs[i];
+            const sph_real v = r_sqrt(p->u[i] * p->u[i] + p->w[i] * p->w[i]);
+            if (v >= cs_max)
+                cs_max = v;
+        }
+        if (!(r_fabs(fa_max) > R(0.0)))
+            i_fa = -1;
+    }
+    sph_real fa_sqrt;
+    if (i_fa >= 0)
+        fa_sqrt = r_pow(p->ax[i_fa] * p->ax[i_fa] + p->az[i_fa] * p->az[i_fa], R(0.25)) /
+                  r_sqrt(p->vrho[i_fa]);
+    else
+        fa_sqrt = r_pow(k->grx * k->grx + k->grz * k->grz, R(0.25));
+    const sph_real dt1 = r_sqrt(k->h) / fa_sqrt;
+    const sph_real dt2 = cs_max > R(0.0) ? k->h / (cs_max + k->h * run->visc_dt) : dt1;
+    run->dtinfo.dt1 = dt1;
+    run->dtinfo.dt2 = dt2;
+    run->dtinfo.dt_new = k->cfl * r_min(dt1, dt2);
+    return run->dtinfo.dt_new;
+}

@@ -27,4 +27,11 @@ void timestep_scan(const struct sph_run *run, size_t a, size_t b, struct timeste
 void timestep_merge(struct timestep_max *into, const struct timestep_max *m);
 sph_real timestep_finish(struct sph_run *run, const struct timestep_max *m);
 
+/* The conservative formulation's (SOLVER_SPEC.md §3.1; its rates are
+ * forces, ax = d(V rho u)/dt with gravity): the largest |a| chosen without
+ * gravity, (sum of its components' squares)^(1/4)/sqrt(V rho) in dt1, and
+ * with floating bodies their particles' forces and speeds taken too. Sets
+ * run->dtinfo and returns dt_new. */
+sph_real timestep_conservative(struct sph_run *run);
+
 #endif

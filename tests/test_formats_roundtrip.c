@@ -224,7 +224,10 @@ static void small_files(void)
     CHECK(strstr(err.msg, "wavemakers:1: number of paddles: expected 3 paddle blocks, found 0") != NULL);
 
     sb_clear(&a);
-    struct sph_body_block bb = {1, 3.6f, 2.16e-3f, 0.06f, 0.06f, 1000.0f, 1.0f, 0.2f, 2.41f, 0.19f, 0, 0, 10.0f, 546};
+    struct sph_body_block bb = {.number = 1, .mass = 3.6f, .inertia = 2.16e-3f, .xdim = 0.06f,
+                                 .zdim = 0.06f, .density = 1000.0f, .specific_weight = 1.0f,
+                                 .friction = 0.2f, .xc = 2.41f, .zc = 0.19f, .omega = 10.0f,
+                                 .last = 546};
     struct sph_bodies_file bf = {1, 518, 1, &bb}, br;
     io_bodies_write(&a, &bf);
     CHECK(io_bodies_read(a.data, a.len, "Floating_Bodies.txt", &br, &err) == SPH_OK);

@@ -14,8 +14,15 @@
 SPH_INTEGRATOR_LIST(SPH_OPTION_EACH, SPH_INTEGRATOR_DECLARE)
 #undef SPH_INTEGRATOR_DECLARE
 
+/* the conservative formulation's predictor-corrector and symplectic steps
+ * (conservative.c), and its state formed from the loaded particles */
+enum sph_status conservative_step(struct sph_run *run, struct sph_err *err);
+void conservative_init(struct sph_run *run);
+
 static inline enum sph_status integrator_step(struct sph_run *run, struct sph_err *err)
 {
+    if (SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE)
+        return conservative_step(run, err);
 #define SPH_INTEGRATOR_CALL(NAME, name) return name##_step(run, err);
     switch (SPH_OPT(run, integrator)) {
         SPH_INTEGRATOR_LIST(SPH_OPTION_CASE, SPH_INTEGRATOR_CALL)

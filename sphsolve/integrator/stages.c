@@ -6,6 +6,7 @@
 #include "../kernel_correction/kernel_correction_kc.h"
 #include "../kernel_correction/kernel_correction_kgc.h"
 #include "../parallel.h"
+#include "../riemann/riemann.h"
 #include "../timestep.h"
 #include "../vorticity/vorticity.h"
 
@@ -16,6 +17,13 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     enum sph_status st = cells_refresh(run, err);
     if (st)
         return st;
+    if (SPH_OPT(run, riemann) != RIEMANN_NONE) {
+        if ((st = riemann_forces(run, err)))
+            return st;
+        if (run->ipoute && run->p.curl_a)
+            vorticity_sweep(run);
+        return SPH_OK;
+    }
     if (run->p.kgc_l11)
         kernel_correction_kgc(run);
     interaction_forces(run); /* with SPS the stresses for the next sweep too */
