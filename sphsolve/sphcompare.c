@@ -12,6 +12,7 @@
 #include "io_dt.h"
 #include "io_energy.h"
 #include "io_indat.h"
+#include "io_objects.h"
 #include "io_part.h"
 #include "sph_version.h"
 
@@ -29,6 +30,7 @@ struct opts {
     struct limit max_dev, p99, rms, height, front, energy, dt_time, dt_new;
     double height_x; /* the column is the fluid with x below this */
     double until; /* the window: reference outputs with t <= until (default: all) */
+    double body_centre, body_velocity; /* floating bodies' limits (m, m/s; < 0: none) */
     int bits, quiet, parts_only;
 };
 
@@ -64,6 +66,10 @@ static void usage(FILE *fp)
           "  --parts-only       compare the PART files only (no ENERGY or DT rows; the\n"
           "                     reference's DT still gives the times)\n"
           "  --height-x X       the column is the fluid with x < X (default 0.1 m)\n"
+          "  --body-centre D    floating bodies: each centre within D m of the reference's in\n"
+          "                     the two runs' Floating_Bodies.RESTART (the bodies' last\n"
+          "                     state: compare runs that ended at the same time)\n"
+          "  --body-velocity V  and each linear velocity (u, w) within V m/s\n"
           "  --bits             every output file of the reference (PART_nnnn, DETPART_nnnn,\n"
           "                     DT, ENERGY, EPART, RESTART, ...) must be in the run byte for\n"
           "                     byte; with --until, the PART files and the DT and ENERGY\n"
@@ -418,9 +424,61 @@ static int compare_bits(const struct opts *o, const char *refdir, const char *ru
     return fails ? 1 : 0;
 }
 
+/* The floating bodies' last states (Floating_Bodies.RESTART) of the two
+ * runs: the same bodies, centres and linear velocities within the limits.
+ * Returns the number of failures. */
+static int compare_bodies(const struct opts *o, const char *refdir, const char *rundir)
+{
+    struct sph_bodies_file b[2] = {{0}, {0}};
+    const char *dirs[2] = {refdir, rundir};
+    int fails = 0;
+    for (int r = 0; r < 2; r++) {
+        char *text = NULL, *path = NULL;
+        size_t len = 0;
+        if (read_text(dirs[r], "Floating_Bodies.RESTART", &text, &len, &path)) {
+            fails += missing(dirs[r], "Floating_Bodies.RESTART", "the bodies' last state");
+        } else {
+            struct sph_err err;
+            if (io_bodies_read(text, len, path, &b[r], &err)) {
+                printf("FAIL: %s\n", err.msg);
+                fails++;
+            }
+        }
+        free(text);
+        free(path);
+    }
+    if (!fails && (b[0].n != b[1].n || b[0].n == 0)) {
+        printf("FAIL: the reference has %zu floating bodies, the run %zu\n", b[0].n, b[1].n);
+        fails++;
+    }
+    double worst_c = 0, worst_v = 0;
+    for (size_t k = 0; !fails && k < b[0].n; k++) {
+        const struct sph_body_block *a = &b[0].bodies[k], *c = &b[1].bodies[k];
+        const double dc = hypot(c->xc_d - a->xc_d, c->zc_d - a->zc_d);
+        const double dv = fmax(fabs((double)c->u - a->u), fabs((double)c->w - a->w));
+        worst_c = dc > worst_c || isnan(dc) ? dc : worst_c;
+        worst_v = dv > worst_v || isnan(dv) ? dv : worst_v;
+        if (o->body_centre >= 0 && !(dc <= o->body_centre))
+            fails += printf("FAIL: body %zu: the centre (%.9g, %.9g) m is %.3g m from the "
+                            "reference's (%.9g, %.9g) (limit %.3g)\n",
+                            k + 1, c->xc_d, c->zc_d, dc, a->xc_d, a->zc_d, o->body_centre) > 0;
+        if (o->body_velocity >= 0 && !(dv <= o->body_velocity))
+            fails += printf("FAIL: body %zu: the velocity (%.6g, %.6g) m/s differs by %.3g m/s "
+                            "from the reference's (%.6g, %.6g) (limit %.3g)\n",
+                            k + 1, (double)c->u, (double)c->w, dv, (double)a->u, (double)a->w,
+                            o->body_velocity) > 0;
+    }
+    if (b[0].n)
+        printf("%zu floating bodies: worst centre %.3g m, worst velocity %.3g m/s\n", b[0].n,
+               worst_c, worst_v);
+    io_bodies_free(&b[0]);
+    io_bodies_free(&b[1]);
+    return fails;
+}
+
 int main(int argc, char **argv)
 {
-    struct opts o = {.height_x = 0.1, .until = INFINITY};
+    struct opts o = {.height_x = 0.1, .until = INFINITY, .body_centre = -1, .body_velocity = -1};
     const char *dirs[2] = {NULL, NULL};
     int ndir = 0;
     for (int i = 1; i < argc; i++) {
@@ -453,6 +511,17 @@ int main(int argc, char **argv)
                 fprintf(stderr, "sphcompare: --height-x needs a value\n");
                 return 2;
             }
+            continue;
+        } else if (!strcmp(a, "--body-centre") || !strcmp(a, "--body-velocity")) {
+            char *end = NULL;
+            const double v = i + 1 < argc ? strtod(argv[i + 1], &end) : NAN;
+            if (i + 1 == argc || end == argv[i + 1] || *end || !(v >= 0)) {
+                fprintf(stderr, "sphcompare: %s: expected a tolerance >= 0, got '%s'\n", a,
+                        i + 1 < argc ? argv[i + 1] : "nothing");
+                return 2;
+            }
+            *(a[7] == 'c' ? &o.body_centre : &o.body_velocity) = v;
+            i++;
             continue;
         } else if (!strcmp(a, "--until")) {
             char *end = NULL;
@@ -655,6 +724,8 @@ int main(int argc, char **argv)
         fails += report("DT time (relative)", &o.dt_time, a->time, where, dt_);
         fails += report("DT dt_new (relative)", &o.dt_new, a->time, where, dn);
     }
+    if (o.body_centre >= 0 || o.body_velocity >= 0)
+        fails += compare_bodies(&o, ref.dir, run.dir);
     printf("%d outputs compared: worst max %.3g dx, worst p99 %.3g dx; %zu ENERGY rows, worst "
            "%.3g E0; %zu DT rows, worst time %.3g, worst dt_new %.3g (relative)\n",
            outputs, worst_max, worst_p99, ne, worst_e, nd, worst_t, worst_dt);

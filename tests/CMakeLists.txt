@@ -88,6 +88,8 @@ sph_test_program(test_vorticity LABEL unit LIBS sphsolver)
 sph_test_program(test_kernel_correction LABEL unit LIBS sphsolver)
 sph_test_program(test_eos LABEL unit LIBS sphsolver)
 sph_test_program(test_normals LABEL unit LIBS sphsolver)
+sph_test_program(test_riemann LABEL unit LIBS sphsolver)
+sph_test_program(test_bodies LABEL unit LIBS sphsolver)
 
 add_executable(check_hydrostatic check_hydrostatic.c)
 target_link_libraries(check_hydrostatic PRIVATE sphformats m)
@@ -241,7 +243,19 @@ sph_test(agreement_Case3_whole LABEL long
          COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case3/Case3.txt ${SPH_LEGACY_DIR}/runs/Case3-t1 1.0
                  --max-dev 0.02:0.4 --p99 1.5:0.8 --energy 4e-4)
-foreach(t agreement_Case1_2threads agreement_Case2_2threads agreement_Case3_whole)
+# Case6 (floating bodies in waves: the conservative Riemann formulation)
+# against the floor of CALIBRATION.md: the early window here; in long the
+# whole second, with the bodies' centres and velocities at its end
+sph_test(agreement_Case6 LABEL agreement
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case6/Case6.txt ${SPH_LEGACY_DIR}/runs/Case6-t1 0.101
+                 --max-dev 0.09 --energy 1.5e-4)
+sph_test(agreement_Case6_whole LABEL long
+         COMMAND bash ${SCRIPTS}/agreement.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case6/Case6.txt ${SPH_LEGACY_DIR}/runs/Case6-t1 1.0
+                 --max-dev 0.09:0.5 --p99 0.12 --energy 1.5e-4 --body-centre 1e-4
+                 --body-velocity 3e-4)
+foreach(t agreement_Case1_2threads agreement_Case2_2threads agreement_Case3_whole agreement_Case6_whole)
   set(env "OMP_NUM_THREADS=2")
   if(SPH_HAVE_LEGACY)
     list(APPEND env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
@@ -250,7 +264,7 @@ foreach(t agreement_Case1_2threads agreement_Case2_2threads agreement_Case3_whol
 endforeach()
 
 # results do not depend on the number of threads
-foreach(r "1;0.1" "2;0.1" "3;0.16")
+foreach(r "1;0.1" "2;0.1" "3;0.16" "6;0.16")
   list(GET r 0 c)
   list(GET r 1 tmax)
   sph_test(threads_identical_Case${c} LABEL agreement
@@ -310,9 +324,15 @@ sph_test(legacy_exact_trace_option LABEL agreement
 sph_test(legacy_exact_Case3 LABEL agreement
          COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
                  ${SPH_CASES}/Case3/Case3.txt ${SPH_LEGACY_DIR}/runs/Case3-t1 window 0.101)
-# label long: whole runs, byte for byte (Case1 to 3 s, Case2 to 1.2 s, Case3 to
-# 1 s); every legacy-exact case joins here as it lands
-foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0")
+# Case6 (floating bodies in waves: the conservative Riemann formulation with
+# MUSCL, symplectic, quadratic kernel, repulsive walls, a flap paddle) to its
+# first two outputs
+sph_test(legacy_exact_Case6 LABEL agreement
+         COMMAND bash ${SCRIPTS}/legacy_exact.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 ${SPH_CASES}/Case6/Case6.txt ${SPH_LEGACY_DIR}/runs/Case6-t1 window 0.101)
+# label long: whole runs, byte for byte (Case1 to 3 s, Case2 to 1.2 s, Case3
+# and Case6 to 1 s); every legacy-exact case joins here as it lands
+foreach(r "1;Case1;" "2;Case2;" "3;Case3-t1;1.0" "6;Case6-t1;1.0")
   list(GET r 0 c)
   list(GET r 1 ref)
   list(GET r 2 tmax)

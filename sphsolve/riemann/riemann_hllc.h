@@ -106,6 +106,46 @@ SPH_PAIR_FN void riemann_star_side(sph_real s, sph_real s_star, sph_real rho, sp
     o->w = rho_w / o->rho;
 }
 
+/* the star region's estimate from the two sides' states in the pair's
+ * frame (u normal, w tangential): the sides' pressures and sound speeds,
+ * and the star velocity, pressure and density (Tait: the two-rarefaction
+ * estimate in sound speeds, rho_star/rho0 = (c_star/c0)^(1/3); Morris and the
+ * ideal gas: the acoustic solver) */
+struct riemann_estimate {
+    sph_real p_l, c_l, p_r, c_r, u_star, p_star, rho_star;
+};
+
+SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph_real u_l,
+                                  sph_real w_l, sph_real e_l, sph_real rho_r, sph_real u_r,
+                                  sph_real w_r, sph_real e_r, struct riemann_estimate *x)
+{
+    const struct sph_params *k = &run->par;
+    x->rho_star = R(0.0);
+    if (SPH_OPT(run, eos) != EOS_IDEAL_GAS) {
+        eos_eval(run, rho_l, e_l, &x->p_l, &x->c_l);
+        eos_eval(run, rho_r, e_r, &x->p_r, &x->c_r);
+        if (SPH_OPT(run, eos) == EOS_TAIT) {
+            x->u_star = R(0.5) * (u_l + u_r) + (x->c_l - x->c_r) / (k->gamma - R(1.));
+            const sph_real c_star =
+                R(0.5) * (x->c_l + x->c_r) + R(0.25) * (k->gamma - R(1.)) * (u_l - u_r);
+            const sph_real ratio = r_pow(c_star / k->cs0, R(1.0) / R(3.0));
+            x->rho_star = ratio * k->rho0;
+            x->p_star = k->B * (powi_legacy(ratio, k->i_gamma) - R(1.));
+        } else {
+            riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
+                             &x->p_star);
+            x->rho_star = ((x->p_star - R(0.0)) / (k->cs0 * k->cs0)) + k->rho0;
+        }
+    } else {
+        const sph_real te_l = e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l);
+        const sph_real te_r = e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r);
+        eos_eval(run, rho_l, te_l, &x->p_l, &x->c_l);
+        eos_eval(run, rho_r, te_r, &x->p_r, &x->c_r);
+        riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
+                         &x->p_star);
+    }
+}
+
 /* The interface state of the pair: l and r the two sides' states (already
  * reconstructed), (cos_t, sin_t) the unit vector from i to j. Returns 0,
  * or -1 when no region of the fan holds the sampling speed (a NaN state:
@@ -114,34 +154,15 @@ SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real
                              const struct riemann_side *l, const struct riemann_side *r,
                              struct riemann_star *out)
 {
-    const struct sph_params *k = &run->par;
     const sph_real u_l = l->u * cos_t + l->w * sin_t, w_l = -l->u * sin_t + l->w * cos_t;
     const sph_real u_r = r->u * cos_t + r->w * sin_t, w_r = -r->u * sin_t + r->w * cos_t;
     const sph_real rho_l = l->rho, rho_r = r->rho, e_l = l->e, e_r = r->e;
     const sph_real u0 = R(0.5) * (l->u + r->u), w0 = R(0.5) * (l->w + r->w);
     const sph_real u0_n = u0 * cos_t + w0 * sin_t;
-
-    sph_real p_l, c_l, p_r, c_r, u_star, p_star, rho_star = R(0.0);
-    if (SPH_OPT(run, eos) != EOS_IDEAL_GAS) {
-        eos_eval(run, rho_l, e_l, &p_l, &c_l);
-        eos_eval(run, rho_r, e_r, &p_r, &c_r);
-        if (SPH_OPT(run, eos) == EOS_TAIT) {
-            u_star = R(0.5) * (u_l + u_r) + (c_l - c_r) / (k->gamma - R(1.));
-            const sph_real c_star = R(0.5) * (c_l + c_r) + R(0.25) * (k->gamma - R(1.)) * (u_l - u_r);
-            const sph_real ratio = r_pow(c_star / k->cs0, R(1.0) / R(3.0));
-            rho_star = ratio * k->rho0;
-            p_star = k->B * (powi_legacy(ratio, k->i_gamma) - R(1.));
-        } else {
-            riemann_acoustic(rho_l, u_l, p_l, c_l, rho_r, u_r, p_r, c_r, &u_star, &p_star);
-            rho_star = ((p_star - R(0.0)) / (k->cs0 * k->cs0)) + k->rho0;
-        }
-    } else {
-        const sph_real te_l = e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l);
-        const sph_real te_r = e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r);
-        eos_eval(run, rho_l, te_l, &p_l, &c_l);
-        eos_eval(run, rho_r, te_r, &p_r, &c_r);
-        riemann_acoustic(rho_l, u_l, p_l, c_l, rho_r, u_r, p_r, c_r, &u_star, &p_star);
-    }
+    struct riemann_estimate x;
+    riemann_estimate(run, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
+    const sph_real p_l = x.p_l, c_l = x.c_l, p_r = x.p_r, c_r = x.c_r;
+    const sph_real u_star = x.u_star, p_star = x.p_star, rho_star = x.rho_star;
 
     const sph_real s_l = u_l - c_l * riemann_shock_q(run, rho_l, p_l, c_l, p_star, rho_star);
     const sph_real s_r = u_r + c_r * riemann_shock_q(run, rho_r, p_r, c_r, p_star, rho_star);

@@ -6,7 +6,9 @@
 #                counts come from the reference)
 #   whole [T]    the whole run (INDAT as generated, or to t = T when the
 #                reference ran a Case file with that tmax): every output file
-#                REF_DIR has (PART_nnnn, DT, ENERGY, EPART, RESTART) identical
+#                REF_DIR has (PART_nnnn, DT, ENERGY, EPART, RESTART and, where
+#                it has them, Floating_Bodies.RESTART, MovingBodyHistory.out)
+#                identical
 #   trace        the per-step trace (INDAT tmax 0.0204, out 1e-5, trec_ini -1e-5):
 #                every PART file REF_DIR keeps, and the whole DT and ENERGY
 #   traceopt     the same states through --trace, with the INDAT unchanged
@@ -55,7 +57,8 @@ whole)
     [ -n "${1:-}" ] && set_line 31 "$1"
     "$solve" -q "$work" || { echo "FAIL: sphsolve exited with $?"; exit 1; }
     n=0
-    for f in "$ref"/PART_* "$ref"/DETPART_* "$ref"/DT "$ref"/ENERGY "$ref"/EPART "$ref"/RESTART; do
+    for f in "$ref"/PART_* "$ref"/DETPART_* "$ref"/DT "$ref"/ENERGY "$ref"/EPART "$ref"/RESTART \
+        "$ref"/Floating_Bodies.RESTART "$ref"/MovingBodyHistory.out; do
         [ -f "$f" ] || continue
         same_file "$(basename "$f")"
         n=$((n + 1))
