@@ -33,7 +33,12 @@
  * when allocated, and required in it when the case allocates them */
 #define RESUME_OPTIONAL_FIELDS(X)                                                                 \
     X(txx) X(txz) X(tzz) X(u_prev) X(w_prev) X(rho_prev) X(te_prev) X(du_o) X(dw_o) X(drho_o)    \
-    X(du_m1) X(dw_m1) X(drho_m1)
+    X(du_m1) X(dw_m1) X(drho_m1) X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(g_rho_x) X(g_rho_z)  \
+    X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z)
+/* a floating body's state (struct sph_body): in position precision, and
+ * in working precision (the rest is read from Floating_Bodies.txt again) */
+#define RESUME_BODY_POS(X) X(xc) X(zc)
+#define RESUME_BODY_REALS(X) X(u) X(w) X(om) X(angle) X(x_nonfric) X(z_nonfric)
 
 /* the repulsive walls' geometry (kept, not recomputed: the legacy
  * computes some walls' normals once, from the start-up positions) */
@@ -146,6 +151,31 @@ enum sph_status resume_write(struct sph_run *run, struct sph_err *err)
         snprintf(name, sizeof name, "object%zu.pos", k);
         if (o.npos)
             PUT(name, POS_TYPE, o.npos, o.pos)
+    }
+    /* the floating bodies' state, and their particles' offsets */
+    const struct sph_bodies *bs = &run->bodies;
+    if (bs->n) {
+        const size_t nb = bs->n, nbody = (size_t)(run->par.nb - bs->nbfm);
+        sph_pos *bp = malloc(2 * nb * sizeof *bp);
+        sph_real *br = malloc(6 * nb * sizeof *br);
+        if (!bp || !br)
+            st = sph_fail(err, SPH_EFAIL, "out of memory");
+        for (size_t b = 0; !st && b < nb; b++) {
+            size_t k = 0;
+#define BODY_PUT_POS(f) bp[b * 2 + k++] = bs->v[b].f;
+            RESUME_BODY_POS(BODY_PUT_POS)
+#undef BODY_PUT_POS
+            k = 0;
+#define BODY_PUT_REAL(f) br[b * 6 + k++] = bs->v[b].f;
+            RESUME_BODY_REALS(BODY_PUT_REAL)
+#undef BODY_PUT_REAL
+        }
+        PUT("bodies.pos", POS_TYPE, 2 * nb, bp)
+        PUT("bodies.reals", REAL_TYPE, 6 * nb, br)
+        PUT("bodies.xr", POS_TYPE, nbody, bs->xr)
+        PUT("bodies.zr", POS_TYPE, nbody, bs->zr)
+        free(bp);
+        free(br);
     }
 #define PUT_WALL(f)                                                                               \
     if (run->walls.n)                                                                             \
@@ -384,6 +414,36 @@ enum sph_status resume_read_objects(struct sph_run *run, struct sph_err *err)
         sph_err_prefix(err, "%s: the repulsive walls' geometry", path);
     RESUME_WALL_FIELDS(GET_WALL)
 #undef GET_WALL
+    struct sph_bodies *bs = &run->bodies;
+    if (!st && bs->n) {
+        const size_t nb = bs->n, nbody = (size_t)(run->par.nb - bs->nbfm);
+        sph_pos *bp = malloc(2 * nb * sizeof *bp);
+        sph_real *br = malloc(6 * nb * sizeof *br);
+        if (!bp || !br)
+            st = sph_fail(err, SPH_EFAIL, "out of memory");
+        if (!st)
+            st = io_resume_get(&r, "bodies.pos", POS_TYPE, 2 * nb, bp, err);
+        if (!st)
+            st = io_resume_get(&r, "bodies.reals", REAL_TYPE, 6 * nb, br, err);
+        if (!st)
+            st = io_resume_get(&r, "bodies.xr", POS_TYPE, nbody, bs->xr, err);
+        if (!st)
+            st = io_resume_get(&r, "bodies.zr", POS_TYPE, nbody, bs->zr, err);
+        for (size_t b = 0; !st && b < nb; b++) {
+            size_t k = 0;
+#define BODY_GET_POS(f) bs->v[b].f = bp[b * 2 + k++];
+            RESUME_BODY_POS(BODY_GET_POS)
+#undef BODY_GET_POS
+            k = 0;
+#define BODY_GET_REAL(f) bs->v[b].f = br[b * 6 + k++];
+            RESUME_BODY_REALS(BODY_GET_REAL)
+#undef BODY_GET_REAL
+        }
+        if (st)
+            sph_err_prefix(err, "%s: the floating bodies' state", path);
+        free(bp);
+        free(br);
+    }
     io_resume_free(&r);
     free(text);
     free(path);

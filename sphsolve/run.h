@@ -228,6 +228,7 @@ struct sph_body {
     sph_real xdim, zdim, density, specific_weight, friction; /* as read, written back */
     sph_pos xc, zc, xc_old, zc_old;
     sph_real u, w, om, u_old, w_old, om_old;
+    sph_real angle; /* turned about y since the start, rad, as Omega (+: x towards -z) */
     sph_real udot, wdot, omdot; /* force, then acceleration, of the last stage */
     /* the contact friction of the last sweep (boundary/monaghan_body.h) and
      * the other forces per particle in friction, for the next sweep */

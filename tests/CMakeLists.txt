@@ -380,7 +380,7 @@ sph_test(vorticity_Case1 LABEL agreement
                  ${SPH_CASES}/Case1/Case1.txt)
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
 foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
-          "Case3;sphsolve;0.5" "Case4;sphsolve;0.125")
+          "Case3;sphsolve;0.5" "Case4;sphsolve;0.125" "Case6;sphsolve;0.45")
   list(GET r 0 name)
   list(GET r 1 solver)
   list(GET r 2 tmax)
@@ -395,7 +395,7 @@ sph_test(resume_kill_periodic LABEL reliability
                  $<TARGET_FILE:sphcompare> ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_dam_break.txt 0.45)
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
 set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4
-                     resume_kill_periodic PROPERTIES LABELS "reliability;long")
+                     resume_kill_Case6 resume_kill_periodic PROPERTIES LABELS "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)

@@ -27,7 +27,8 @@ enum sph_status bodies_init(struct sph_run *run, const struct sph_bodies_file *f
     const int nb = k->nb;
     bodies_free(run);
     bs->flag = f->flag;
-    bs->nbfm = f->nbfm;
+    /* the legacy reads nbfm only where bodies follow (and writes it back) */
+    bs->nbfm = f->flag == 1 ? f->nbfm : 0;
     if (f->flag != 1)
         return SPH_OK;
     if (f->nbfm < k->nbf || f->nbfm > nb)
@@ -173,6 +174,7 @@ static enum sph_status body_move(struct sph_run *run, size_t b, sph_real dt2, st
     bd->u = bd->u_old + dt2 * bd->udot;
     bd->w = bd->w_old + dt2 * bd->wdot;
     bd->om = bd->om_old + dt2 * bd->omdot;
+    bd->angle = bd->angle + dt2 * bd->om_old; /* as the centre: by the old rate */
     if (SPH_OPT(run, periodic_x)) {
         const double xmin = (double)run->xmin_container, xmax = (double)run->xmax_container;
         if (bd->xc > run->xmax_container)
