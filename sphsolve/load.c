@@ -463,6 +463,33 @@ static int file_exists_in(const struct sph_run *run, const char *name)
     return e;
 }
 
+/* A legacy restart takes the bodies from Floating_Bodies.RESTART, which
+ * every output rewrites: where the earlier run went on past the PART file
+ * the restart starts from (its EPART differs from that PART), the bodies
+ * start from a later state than the fluid, as in the legacy. Said, not
+ * refused: it is the legacy's workflow. */
+static void warn_bodies_later(const struct sph_run *run)
+{
+    char name[32];
+    snprintf(name, sizeof name, "PART_%04d", run->ngrab);
+    char *a = sph_path_join(run->dir, name), *b = sph_path_join(run->dir, "EPART");
+    char *ta = NULL, *tb = NULL;
+    size_t na = 0, nb = 0;
+    struct sph_err e;
+    if (a && b && sph_read_file(a, &ta, &na, &e) == SPH_OK &&
+        sph_read_file(b, &tb, &nb, &e) == SPH_OK && (na != nb || memcmp(ta, tb, na)) && !run->quiet)
+        fprintf(stderr,
+                "sphsolve: warning: %s: Floating_Bodies.RESTART holds the bodies as the earlier "
+                "run ended (its EPART), not at %s where this restart starts (as in the legacy); "
+                "the bodies start from a later state than the fluid. An earlier run stopped "
+                "right after %s, or one continued with --resume, has none of this\n",
+                run->dir, name, name);
+    free(ta);
+    free(tb);
+    free(a);
+    free(b);
+}
+
 static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
 {
     char *text, *path;
@@ -513,8 +540,8 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
         return st;
 
     /* the bodies' state where the last run stopped, on a legacy restart */
-    const char *bodies = run->par.restart >= 1 && run->itime > 0 ? "Floating_Bodies.RESTART"
-                                                                  : "Floating_Bodies.txt";
+    const int restarted = run->par.restart >= 1 && run->itime > 0;
+    const char *bodies = restarted ? "Floating_Bodies.RESTART" : "Floating_Bodies.txt";
     if ((st = read_optional(run, bodies, &text, &len, &path, err)))
         goto out;
     k->nbfm = 0;
@@ -535,9 +562,11 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
             st = bodies_init(run, &b, path, err);
         if (!st && run->bodies.n > 0)
             k->nbfm = run->bodies.nbfm;
+        if (!st && run->bodies.n > 0 && restarted && !run->resume)
+            warn_bodies_later(run);
         io_bodies_free(&b);
         free(text);
-    } else if (run->par.restart >= 1 && run->itime > 0 && file_exists_in(run, "Floating_Bodies.txt")) {
+    } else if (restarted && file_exists_in(run, "Floating_Bodies.txt")) {
         st = sph_fail(err, SPH_EINPUT,
                       "%s: a restart of a run with floating bodies needs the bodies' state "
                       "the earlier run wrote (Floating_Bodies.RESTART)",

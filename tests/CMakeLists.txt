@@ -396,6 +396,10 @@ sph_test(resume_kill_periodic LABEL reliability
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
 set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4
                      resume_kill_Case6 resume_kill_periodic PROPERTIES LABELS "reliability;long")
+# the legacy restart of a run with floating bodies (Floating_Bodies.RESTART)
+sph_test(restart_bodies_Case6 LABEL reliability
+         COMMAND bash ${SCRIPTS}/restart_bodies.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case6/Case6.txt 0.1002 0.21 0.01 1e-5)
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
