@@ -269,6 +269,48 @@ enum sph_status io_h5_write(struct io_h5 *h, const struct io_h5_meta *meta, size
     return SPH_OK;
 }
 
+enum sph_status io_h5_write_bodies(struct io_h5 *h, int number, size_t n,
+                                   const struct io_h5_body *b, struct sph_err *err)
+{
+    if (n == 0)
+        return SPH_OK;
+    char gname[32];
+    snprintf(gname, sizeof gname, "snapshot_%04d", number);
+    hid_t g = H5Gopen2(h->file, gname, H5P_DEFAULT);
+    double *v = malloc(n * 2 * sizeof *v);
+    int *k = malloc(n * 2 * sizeof *k);
+    int ok = g >= 0 && v && k;
+#define BODY_PAIR(name, f1, f2, units, desc)                                                      \
+    for (size_t i = 0; ok && i < n; i++) {                                                        \
+        v[2 * i] = b[i].f1;                                                                       \
+        v[2 * i + 1] = b[i].f2;                                                                   \
+    }                                                                                             \
+    ok = ok && put_dataset(g, name, n, 2, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, units, desc);
+#define BODY_ONE(name, f, units, desc)                                                            \
+    for (size_t i = 0; ok && i < n; i++)                                                          \
+        v[i] = b[i].f;                                                                            \
+    ok = ok && put_dataset(g, name, n, 1, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, units, desc);
+    BODY_PAIR("body_centre", xc, zc, "m", "floating body centre x, z")
+    BODY_PAIR("body_velocity", u, w, "m/s", "floating body velocity u, w")
+    BODY_ONE("body_angular_velocity", omega, "rad/s", "floating body angular velocity about y")
+    BODY_ONE("body_angle", angle, "rad", "floating body angle turned since the start, about y")
+#undef BODY_PAIR
+#undef BODY_ONE
+    for (size_t i = 0; ok && i < n; i++) {
+        k[2 * i] = b[i].first;
+        k[2 * i + 1] = b[i].last;
+    }
+    ok = ok && put_dataset(g, "body_particles", n, 2, H5T_STD_I32LE, H5T_NATIVE_INT, k, NULL,
+                           "floating body first and last particle (1-based rows)");
+    free(v);
+    free(k);
+    if (g >= 0)
+        H5Gclose(g);
+    if (!ok || H5Fflush(h->file, H5F_SCOPE_GLOBAL) < 0)
+        return h5fail(err, h->tmp, "write the floating bodies of a snapshot");
+    return SPH_OK;
+}
+
 enum sph_status io_h5_close(struct io_h5 *h, int keep, struct sph_err *err)
 {
     if (!h)
@@ -428,6 +470,20 @@ enum sph_status io_h5_open(struct io_h5_reader **rp, const char *path, struct sp
                  get_attr(g, "step", H5T_NATIVE_LLONG, &step);
         s->step = (long)step;
         ok = ok && snapshot_rows(g, file_size, s);
+        if (ok && H5Lexists(g, "body_centre", H5P_DEFAULT) > 0) {
+            /* the bodies' count from their table, bounded by the file */
+            hid_t d = H5Dopen2(g, "body_centre", H5P_DEFAULT);
+            hid_t sp = d >= 0 ? H5Dget_space(d) : -1;
+            hsize_t dims[2] = {0, 0};
+            ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 2 &&
+                 H5Sget_simple_extent_dims(sp, dims, NULL) == 2 && dims[1] == 2 &&
+                 dims[0] <= file_size / 16;
+            s->nbodies = ok ? (size_t)dims[0] : 0;
+            if (sp >= 0)
+                H5Sclose(sp);
+            if (d >= 0)
+                H5Dclose(d);
+        }
         if (g >= 0)
             H5Gclose(g);
         if (!ok)
@@ -559,6 +615,58 @@ enum sph_status io_h5_read(struct io_h5_reader *r, size_t i, struct io_part *p, 
         return sph_fail(err, SPH_EINPUT, "%s: /%s/%s: expected a dataset of %zu rows", r->path,
                         gname, bad, n);
     }
+    return SPH_OK;
+}
+
+enum sph_status io_h5_read_bodies(struct io_h5_reader *r, size_t i, struct io_h5_body **bp,
+                                  struct sph_err *err)
+{
+    *bp = NULL;
+    const struct io_h5_snapshot_info *s = &r->snap[i];
+    const size_t n = s->nbodies;
+    if (n == 0)
+        return SPH_OK;
+    char gname[32];
+    snprintf(gname, sizeof gname, "snapshot_%04d", s->number);
+    hid_t g = H5Gopen2(r->file, gname, H5P_DEFAULT);
+    struct io_h5_body *b = calloc(n, sizeof *b);
+    double *v = malloc(n * 2 * sizeof *v);
+    int *k = malloc(n * 2 * sizeof *k);
+    int ok = g >= 0 && b && v && k;
+#define GET_PAIR(name, f1, f2)                                                                    \
+    ok = ok && get_dataset(g, name, n, 2, H5T_NATIVE_DOUBLE, v);                                  \
+    for (size_t j = 0; ok && j < n; j++) {                                                        \
+        b[j].f1 = v[2 * j];                                                                       \
+        b[j].f2 = v[2 * j + 1];                                                                   \
+    }
+#define GET_ONE(name, f)                                                                          \
+    ok = ok && get_dataset(g, name, n, 1, H5T_NATIVE_DOUBLE, v);                                  \
+    for (size_t j = 0; ok && j < n; j++)                                                          \
+        b[j].f = v[j];
+    GET_PAIR("body_centre", xc, zc)
+    GET_PAIR("body_velocity", u, w)
+    GET_ONE("body_angular_velocity", omega)
+    GET_ONE("body_angle", angle)
+#undef GET_PAIR
+#undef GET_ONE
+    ok = ok && get_dataset(g, "body_particles", n, 2, H5T_NATIVE_INT, k);
+    for (size_t j = 0; ok && j < n; j++) {
+        b[j].first = k[2 * j];
+        b[j].last = k[2 * j + 1];
+    }
+    free(v);
+    free(k);
+    if (g >= 0)
+        H5Gclose(g);
+    if (!ok) {
+        free(b);
+        return sph_fail(err, SPH_EINPUT,
+                        "%s: expected the floating bodies' datasets (body_centre, "
+                        "body_velocity, body_angular_velocity, body_angle, body_particles) of "
+                        "%zu bodies",
+                        gname, n);
+    }
+    *bp = b;
     return SPH_OK;
 }
 

@@ -12,6 +12,12 @@
  *     mass       [n]
  *     kind       [n] int8  0 fixed boundary, 1 moving boundary, 2 fluid
  *     out_of_domain [n] uint8  1 = removed from the domain
+ *   and, in a run with floating bodies, per body (in its number's order):
+ *     body_centre   [nb][2]  x, z of its centre, m
+ *     body_velocity [nb][2]  u, w of its centre, m/s
+ *     body_angular_velocity [nb]  rad/s, about y (+: x turns towards -z)
+ *     body_angle    [nb]     turned since the start, rad, the same sense
+ *     body_particles [nb][2] int32: its first and last particle (1-based rows)
  *
  * Rows are in case order (as in PART files). Real datasets keep the
  * writer's precision (float or double). */
@@ -61,6 +67,14 @@ enum sph_status io_h5_create(struct io_h5 **h, const char *path, const struct io
 enum sph_status io_h5_write(struct io_h5 *h, const struct io_h5_meta *meta, size_t n,
                             const struct io_col cols[IO_PART_NCOL], const int *slot,
                             const int *in_domain, struct sph_err *err);
+/* The floating bodies of the snapshot io_h5_write just wrote (same
+ * number), in double. */
+struct io_h5_body {
+    double xc, zc, u, w, omega, angle;
+    int first, last;
+};
+enum sph_status io_h5_write_bodies(struct io_h5 *h, int number, size_t n,
+                                   const struct io_h5_body *b, struct sph_err *err);
 /* Closes the file and gives it its final name. Without `keep`, the
  * file is removed instead (a failed conversion). */
 enum sph_status io_h5_close(struct io_h5 *h, int keep, struct sph_err *err);
@@ -72,6 +86,7 @@ struct io_h5_snapshot_info {
     long step;
     size_t n;
     int real_bytes; /* 4 or 8: the precision of the real datasets */
+    size_t nbodies; /* the floating bodies it holds (body_* datasets), 0: none */
 };
 
 struct io_h5_reader;
@@ -87,6 +102,10 @@ const struct io_h5_snapshot_info *io_h5_snapshot(const struct io_h5_reader *r, s
  * flags (kind and out may be NULL; otherwise malloc'ed arrays of n). */
 enum sph_status io_h5_read(struct io_h5_reader *r, size_t i, struct io_part *p, int8_t **kind,
                            uint8_t **out, struct sph_err *err);
+/* Reads the floating bodies of snapshot i (*b: malloc'ed, nbodies of
+ * them; NULL where it has none). */
+enum sph_status io_h5_read_bodies(struct io_h5_reader *r, size_t i, struct io_h5_body **b,
+                                  struct sph_err *err);
 void io_h5_reader_close(struct io_h5_reader *r);
 
 #endif

@@ -50,8 +50,33 @@ void io_xdmf_put(struct strbuf *sb, const struct io_h5_reader *r, const char *h5
         put_attribute(sb, h5name, s->number, "out_of_domain", "Scalar", s->n, 1, "UChar", 1);
         sb_puts(sb, "    </Grid>\n");
     }
-    sb_puts(sb, "    </Grid>\n"
-                "  </Domain>\n"
+    sb_puts(sb, "    </Grid>\n");
+    /* the floating bodies: their centres as points of a second series */
+    int bodies = 0;
+    for (size_t i = 0; i < io_h5_count(r); i++)
+        bodies |= io_h5_snapshot(r, i)->nbodies > 0;
+    if (bodies) {
+        sb_puts(sb, "    <Grid Name=\"bodies\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+        for (size_t i = 0; i < io_h5_count(r); i++) {
+            const struct io_h5_snapshot_info *s = io_h5_snapshot(r, i);
+            const size_t n = s->nbodies;
+            if (!n)
+                continue;
+            sb_printf(sb, "    <Grid Name=\"bodies_%04d\" GridType=\"Uniform\">\n", s->number);
+            sb_printf(sb, "      <Time Value=\"%.17g\"/>\n", s->time);
+            sb_printf(sb, "      <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%zu\" "
+                          "NodesPerElement=\"1\"/>\n", n);
+            sb_puts(sb, "      <Geometry GeometryType=\"XY\">\n");
+            put_item(sb, h5name, s->number, "body_centre", n, 2, "Float", 8);
+            sb_puts(sb, "      </Geometry>\n");
+            put_attribute(sb, h5name, s->number, "body_velocity", "Vector", n, 2, "Float", 8);
+            put_attribute(sb, h5name, s->number, "body_angular_velocity", "Scalar", n, 1, "Float", 8);
+            put_attribute(sb, h5name, s->number, "body_angle", "Scalar", n, 1, "Float", 8);
+            sb_puts(sb, "    </Grid>\n");
+        }
+        sb_puts(sb, "    </Grid>\n");
+    }
+    sb_puts(sb, "  </Domain>\n"
                 "</Xdmf>\n");
 }
 

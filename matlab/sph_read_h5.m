@@ -14,7 +14,9 @@ function h = sph_read_h5(file, varargin)
 %                        datasets position (n x 2: x, z), velocity (n x 2:
 %                        u, w), density, pressure, mass (n), kind (n, int8:
 %                        0 fixed boundary, 1 moving, 2 fluid), out_of_domain
-%                        (n, uint8)
+%                        (n, uint8); with floating bodies body_centre,
+%                        body_velocity (nb x 2), body_angular_velocity,
+%                        body_angle (nb), body_particles (nb x 2, int32)
 %   A run still being written has the file under the name PART.h5.partial:
 %   given a run directory without PART.h5, that one is read (with a warning).
 %
@@ -41,8 +43,11 @@ function h = sph_read_h5(file, varargin)
 %     all_numbers, all_times, numbers, time  (as sph_read_run)
 %     snap  (1 x k struct array: file, number, n, time, step, dt, x, z, u, w,
 %            rho, p, m (double columns), nb, nbf, kind (int8),
-%            out_of_domain (logical)) -- the fields of sph_read_part's
-%            result, so sph_plot_snapshot and sph_animate take it too
+%            out_of_domain (logical), bodies) -- the fields of sph_read_part's
+%            result, so sph_plot_snapshot and sph_animate take it too;
+%            bodies: [] or, in a run with floating bodies, a struct of
+%            columns (one row per body) xc, zc, u, w, omega, angle, first,
+%            last (the body_* datasets; sph_read_bodies gathers them)
 %     method  ('h5read' or 'load')
 %
 %   Example:
@@ -442,6 +447,33 @@ s.kind = kind(:);
 s.nb = sum(kind(:) < 2);
 s.nbf = sum(kind(:) == 0);
 s.out_of_domain = logical(ood(:));
+% the floating bodies, where the run has them (empty otherwise)
+s.bodies = [];
+try
+  bc = double(rd('body_centre'));
+catch
+  bc = [];
+end
+if ~isempty(bc)
+  nb = numel(bc) / 2;
+  c = two_columns(bc, nb, file, g.path, 'body_centre', me);
+  v = two_columns(double(rd('body_velocity')), nb, file, g.path, 'body_velocity', me);
+  k = two_columns(double(rd('body_particles')), nb, file, g.path, 'body_particles', me);
+  b = struct();
+  b.xc = c(:, 1);
+  b.zc = c(:, 2);
+  b.u = v(:, 1);
+  b.w = v(:, 2);
+  b.omega = reshape(double(rd('body_angular_velocity')), [], 1);
+  b.angle = reshape(double(rd('body_angle')), [], 1);
+  b.first = k(:, 1);
+  b.last = k(:, 2);
+  if numel(b.omega) ~= nb || numel(b.angle) ~= nb
+    error('sph:badFile', '%s: %s: %s: the body datasets do not all have %d rows', me, file, ...
+          g.path, nb);
+  end
+  s.bodies = b;
+end
 end
 
 function c = two_columns(a, n, file, path, name, me)

@@ -254,7 +254,22 @@ enum sph_status output_h5_snapshot(struct sph_run *run, int number, const sph_po
     struct io_col cols[IO_PART_NCOL];
     part_cols(run, x, z, u, w, rho, p, cols);
     struct io_h5_meta meta = {number, (double)run->time, (double)run->dt, run->itime};
-    return io_h5_write(run->h5, &meta, run->p.n, cols, run->p.slot, run->p.flag, err);
+    enum sph_status st = io_h5_write(run->h5, &meta, run->p.n, cols, run->p.slot, run->p.flag, err);
+    const struct sph_bodies *bs = &run->bodies;
+    if (!st && bs->n) {
+        struct io_h5_body *b = calloc(bs->n, sizeof *b);
+        if (!b)
+            return sph_fail(err, SPH_EFAIL, "out of memory");
+        for (size_t k = 0; k < bs->n; k++) {
+            const struct sph_body *bd = &bs->v[k];
+            b[k] = (struct io_h5_body){(double)bd->xc, (double)bd->zc, (double)bd->u,
+                                       (double)bd->w, (double)bd->om, (double)bd->angle,
+                                       bd->first, bd->last};
+        }
+        st = io_h5_write_bodies(run->h5, number, bs->n, b, err);
+        free(b);
+    }
+    return st;
 }
 
 enum sph_status output_h5_close(struct sph_run *run, struct sph_err *err)
