@@ -37,6 +37,11 @@
  *                              treats them apart); drained at the row's
  *                              end after the first
  * and, for the unbatched form, optionally
+ *   SWEEP_FLUSH(run, ctx)      where the body defers the pairs it is given
+ *                              (a batch of its own): run them, at the
+ *                              points the batched form drains its batches
+ *                              (the end of each phase, before any other
+ *                              thread may add to the same particles)
  *   SWEEP_BOUNDARY_PAIRS(run)  an expression: where true, the pairs of two
  *                              boundary particles too (floating bodies
  *                              touch walls and each other), in the
@@ -133,6 +138,8 @@
             SWEEP_BATCH(run, ctx, (b));                                                           \
     } while (0)
 #define SWEEP_DRAIN(run, ctx) SWEEP_DRAIN_BATCH(run, ctx, SWEEP_BATCH_OF(ctx))
+#elif defined(SWEEP_FLUSH)
+#define SWEEP_DRAIN(run, ctx) SWEEP_FLUSH(run, ctx)
 #else
 #define SWEEP_DRAIN(run, ctx) ((void)0)
 #endif
@@ -640,7 +647,10 @@ static void SWEEP_NAME(struct sph_run *run, SWEEP_CTX_TYPE *ctx)
 #pragma omp barrier
             if (SPH_OPT(run, periodic_x)) {
 #pragma omp single
-                SWEEP_CAT(SWEEP_NAME, _seam)(run, tctx, k1, -1);
+                {
+                    SWEEP_CAT(SWEEP_NAME, _seam)(run, tctx, k1, -1);
+                    SWEEP_DRAIN(run, tctx);
+                }
             }
         }
 #endif

@@ -8,19 +8,27 @@
 #include "eos_morris.h"
 #include "eos_tait.h"
 
-static inline void eos_eval(const struct sph_run *run, sph_real rho, sph_real te, sph_real *p,
-                            sph_real *cs)
+/* p and c of equation of state eos (a constant where the caller wants
+ * the choice folded away) */
+SPH_PAIR_FN void eos_eval_of(const struct sph_params *k, const int eos, sph_real rho, sph_real te,
+                             sph_real *p, sph_real *cs)
 {
 #define EOS_CALL(NAME, name)                                                                      \
-    name(&run->par, rho, te, p, cs);                                                              \
+    name(k, rho, te, p, cs);                                                                      \
     return;
 #define EOS_CASE(NAME, name) EOS_CALL(NAME, eos_##name)
-    switch (SPH_OPT(run, eos)) {
+    switch (eos) {
         SPH_EOS_LIST(SPH_OPTION_CASE, EOS_CASE)
     }
 #undef EOS_CASE
 #undef EOS_CALL
-    eos_tait(&run->par, rho, te, p, cs);
+    eos_tait(k, rho, te, p, cs);
+}
+
+static inline void eos_eval(const struct sph_run *run, sph_real rho, sph_real te, sph_real *p,
+                            sph_real *cs)
+{
+    eos_eval_of(&run->par, SPH_OPT(run, eos), rho, te, p, cs);
 }
 
 /* p and c of particles [lo, hi): the equation of state chosen once, the

@@ -10,7 +10,12 @@
  * the conservative formulation's fluxes use (riemann_sweep.c).
  *
  * Every expression keeps the legacy's operation order: in the
- * legacy-exact build the last bits are the legacy's. */
+ * legacy-exact build the last bits are the legacy's. The choices are
+ * selects, not branches (both sides of a choice computed, one kept: the
+ * kept value's bits are the same), so that the sweep's batches run the
+ * solver vectorised over their pairs (riemann_sweep.c); the functions
+ * named _x take the equation of state as an argument, which the batches
+ * pass as a constant. */
 #ifndef SPH_RIEMANN_HLLC_H
 #define SPH_RIEMANN_HLLC_H
 
@@ -37,32 +42,44 @@ struct riemann_star {
 SPH_PAIR_FN void riemann_limiter(sph_real beta, sph_real di, sph_real dj, sph_real dphi,
                                  sph_real *li, sph_real *lj)
 {
-    if (dj > R(0.0)) {
-        const sph_real a = r_min(beta * di, dj), b = r_min(di, beta * dj);
-        /* max(0, a, b), the first of equals kept */
-        sph_real l = R(0.0);
-        l = a > l ? a : l;
-        l = b > l ? b : l;
-        if (l > dphi && r_fabs(l) > R(0.0)) {
-            const int i_more = di > dj;
-            *li = dphi * (i_more ? R(0.5) : R(0.0));
-            *lj = dphi * (i_more ? R(0.0) : R(0.5));
-        } else {
-            *li = *lj = l;
-        }
-    } else {
-        const sph_real a = r_max(beta * di, dj), b = r_max(di, beta * dj);
-        sph_real l = R(0.0);
-        l = a < l ? a : l;
-        l = b < l ? b : l;
-        if (l < dphi && r_fabs(l) > R(0.0)) {
-            const int i_less = di < dj;
-            *li = dphi * (i_less ? R(0.5) : R(0.0));
-            *lj = dphi * (i_less ? R(0.0) : R(0.5));
-        } else {
-            *li = *lj = l;
-        }
-    }
+    /* dj > 0: max(0, min(beta di, dj), min(di, beta dj)), the first of
+     * equals kept */
+    const sph_real pa = r_min(beta * di, dj), pb = r_min(di, beta * dj);
+    sph_real lp = R(0.0);
+    lp = pa > lp ? pa : lp;
+    lp = pb > lp ? pb : lp;
+    /* dj <= 0: min(0, max(beta di, dj), max(di, beta dj)) */
+    const sph_real na = r_max(beta * di, dj), nb = r_max(di, beta * dj);
+    sph_real ln = R(0.0);
+    ln = na < ln ? na : ln;
+    ln = nb < ln ? nb : ln;
+    const int pos = dj > R(0.0);
+    const sph_real l = pos ? lp : ln;
+    /* the overshoot, and the side that takes it (comparisons combined
+     * bitwise: selects, not branches, in a vectorised loop) */
+    const int over = ((pos & (l > dphi)) | (!pos & (l < dphi))) & (r_fabs(l) > R(0.0));
+    const int i_side = (pos & (di > dj)) | (!pos & (di < dj));
+    const sph_real half = dphi * R(0.5), none = dphi * R(0.0);
+    const sph_real li_over = i_side ? half : none, lj_over = i_side ? none : half;
+    *li = over ? li_over : l;
+    *lj = over ? lj_over : l;
+}
+
+/* c^(1/3) for the Tait star state, c = c_star / c0 near 1. The legacy-exact
+ * build takes pow; the default build the Newton iteration for c^(-1/3),
+ * z <- z (4 - c z^3)/3 (no division), from the line through 1, five
+ * times (enough to converge from anywhere in [1/2, 2]), times c z^2:
+ * within a few units in the last place of pow. *slow is set where c lies
+ * outside [1/2, 2] (or is not a number): the caller then takes pow. */
+SPH_PAIR_FN sph_real riemann_cbrt(sph_real c, const int fast, int *slow)
+{
+    if (!fast)
+        return r_pow(c, R(1.0) / R(3.0));
+    *slow |= !((c >= R(0.5)) & (c <= R(2.0)));
+    sph_real z = (R(4.0) - c) * (R(1.0) / R(3.0));
+    for (int it = 0; it < 5; it++)
+        z = z * (R(4.0) - c * (z * z * z)) * (R(1.0) / R(3.0));
+    return c * (z * z);
 }
 
 /* the acoustic (linearised) star state of the Morris and ideal-gas
@@ -79,18 +96,21 @@ SPH_PAIR_FN void riemann_acoustic(sph_real rho_l, sph_real u_l, sph_real p_l, sp
 
 /* q of a side's wave speed S = u -+ c q: 1 for a rarefaction, above 1
  * for a shock (the star pressure above the side's) */
-SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, sph_real rho, sph_real p,
-                                     sph_real c, sph_real p_star, sph_real rho_star)
+SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, const int eos, sph_real rho,
+                                     sph_real p, sph_real c, sph_real p_star, sph_real rho_star)
 {
     const struct sph_params *k = &run->par;
-    if (p_star < p || !(p_star > p))
-        return R(1.0);
-    if (SPH_OPT(run, eos) == EOS_IDEAL_GAS) {
+    /* not p_star < p, and p_star > p: false for a NaN */
+    const int shock = p_star > p;
+    if (eos == EOS_IDEAL_GAS) {
+        if (!shock)
+            return R(1.0);
         const sph_real rho_s = rho * r_pow(p_star / p, R(1.0) / k->gamma);
         return r_sqrt(((p - p_star) / ((rho / rho_s) - R(1.))) / (k->gamma * p));
     }
     const sph_real d = rho - rho_star;
-    return d > R(0.0) ? r_sqrt((rho_star / rho) * (p_star - p) / d) / c : R(1.0);
+    const sph_real q = r_sqrt((rho_star / rho) * (p_star - p) / d) / c;
+    return shock & (d > R(0.0)) ? q : R(1.0);
 }
 
 /* HLLC: the state of the star region on the side of speed s (left: l,
@@ -110,25 +130,29 @@ SPH_PAIR_FN void riemann_star_side(sph_real s, sph_real s_star, sph_real rho, sp
  * frame (u normal, w tangential): the sides' pressures and sound speeds,
  * and the star velocity, pressure and density (Tait: the two-rarefaction
  * estimate in sound speeds, rho_star/rho0 = (c_star/c0)^(1/3); Morris and the
- * ideal gas: the acoustic solver) */
+ * ideal gas: the acoustic solver). slow: riemann_cbrt's. */
 struct riemann_estimate {
     sph_real p_l, c_l, p_r, c_r, u_star, p_star, rho_star;
+    int slow;
 };
 
-SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph_real u_l,
-                                  sph_real w_l, sph_real e_l, sph_real rho_r, sph_real u_r,
-                                  sph_real w_r, sph_real e_r, struct riemann_estimate *x)
+/* the equation of state eos, fast: riemann_cbrt's */
+SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const int eos, const int fast,
+                                    sph_real rho_l, sph_real u_l, sph_real w_l, sph_real e_l,
+                                    sph_real rho_r, sph_real u_r, sph_real w_r, sph_real e_r,
+                                    struct riemann_estimate *x)
 {
     const struct sph_params *k = &run->par;
     x->rho_star = R(0.0);
-    if (SPH_OPT(run, eos) != EOS_IDEAL_GAS) {
-        eos_eval(run, rho_l, e_l, &x->p_l, &x->c_l);
-        eos_eval(run, rho_r, e_r, &x->p_r, &x->c_r);
-        if (SPH_OPT(run, eos) == EOS_TAIT) {
+    x->slow = 0;
+    if (eos != EOS_IDEAL_GAS) {
+        eos_eval_of(&run->par, eos, rho_l, e_l, &x->p_l, &x->c_l);
+        eos_eval_of(&run->par, eos, rho_r, e_r, &x->p_r, &x->c_r);
+        if (eos == EOS_TAIT) {
             x->u_star = R(0.5) * (u_l + u_r) + (x->c_l - x->c_r) / (k->gamma - R(1.));
             const sph_real c_star =
                 R(0.5) * (x->c_l + x->c_r) + R(0.25) * (k->gamma - R(1.)) * (u_l - u_r);
-            const sph_real ratio = r_pow(c_star / k->cs0, R(1.0) / R(3.0));
+            const sph_real ratio = riemann_cbrt(c_star / k->cs0, fast, &x->slow);
             x->rho_star = ratio * k->rho0;
             x->p_star = k->B * (powi_legacy(ratio, k->i_gamma) - R(1.));
         } else {
@@ -139,20 +163,33 @@ SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph
     } else {
         const sph_real te_l = e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l);
         const sph_real te_r = e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r);
-        eos_eval(run, rho_l, te_l, &x->p_l, &x->c_l);
-        eos_eval(run, rho_r, te_r, &x->p_r, &x->c_r);
+        eos_eval_of(&run->par, eos, rho_l, te_l, &x->p_l, &x->c_l);
+        eos_eval_of(&run->par, eos, rho_r, te_r, &x->p_r, &x->c_r);
         riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
                          &x->p_star);
     }
 }
 
+/* the run's equation of state, the cube root of pow */
+SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph_real u_l,
+                                  sph_real w_l, sph_real e_l, sph_real rho_r, sph_real u_r,
+                                  sph_real w_r, sph_real e_r, struct riemann_estimate *x)
+{
+    riemann_estimate_x(run, SPH_OPT(run, eos), 0, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, x);
+}
+
+/* what riemann_hllc_x returns: bits */
+enum { RIEMANN_NO_STATE = 1, RIEMANN_SLOW = 2 };
+
 /* The interface state of the pair: l and r the two sides' states (already
- * reconstructed), (cos_t, sin_t) the unit vector from i to j. Returns 0,
- * or -1 when no region of the fan holds the sampling speed (a NaN state:
- * the legacy stops there). */
-SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real sin_t,
-                             const struct riemann_side *l, const struct riemann_side *r,
-                             struct riemann_star *out)
+ * reconstructed), (cos_t, sin_t) the unit vector from i to j, eos and fast
+ * as riemann_estimate_x. Returns 0; RIEMANN_NO_STATE where no region of
+ * the fan holds the sampling speed (a NaN state: the legacy stops there);
+ * RIEMANN_SLOW where the fast cube root was out of its range (the result
+ * is then to be computed again with fast = 0). */
+SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const int eos, const int fast,
+                               sph_real cos_t, sph_real sin_t, const struct riemann_side *l,
+                               const struct riemann_side *r, struct riemann_star *out)
 {
     const sph_real u_l = l->u * cos_t + l->w * sin_t, w_l = -l->u * sin_t + l->w * cos_t;
     const sph_real u_r = r->u * cos_t + r->w * sin_t, w_r = -r->u * sin_t + r->w * cos_t;
@@ -160,41 +197,49 @@ SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real
     const sph_real u0 = R(0.5) * (l->u + r->u), w0 = R(0.5) * (l->w + r->w);
     const sph_real u0_n = u0 * cos_t + w0 * sin_t;
     struct riemann_estimate x;
-    riemann_estimate(run, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
+    riemann_estimate_x(run, eos, fast, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
     const sph_real p_l = x.p_l, c_l = x.c_l, p_r = x.p_r, c_r = x.c_r;
     const sph_real u_star = x.u_star, p_star = x.p_star, rho_star = x.rho_star;
 
-    const sph_real s_l = u_l - c_l * riemann_shock_q(run, rho_l, p_l, c_l, p_star, rho_star);
-    const sph_real s_r = u_r + c_r * riemann_shock_q(run, rho_r, p_r, c_r, p_star, rho_star);
+    const sph_real s_l = u_l - c_l * riemann_shock_q(run, eos, rho_l, p_l, c_l, p_star, rho_star);
+    const sph_real s_r = u_r + c_r * riemann_shock_q(run, eos, rho_r, p_r, c_r, p_star, rho_star);
     const sph_real s_star = u_star, xt = u0_n;
-    struct riemann_star s;
-    if (s_l > xt) {
-        s.rho = rho_l;
-        s.u = u_l;
-        s.w = w_l;
-        s.e = e_l;
-    } else if (s_star >= xt) {
-        riemann_star_side(s_l, s_star, rho_l, u_l, w_l, e_l, p_l, &s);
-    } else if (s_r >= xt) {
-        riemann_star_side(s_r, s_star, rho_r, u_r, w_r, e_r, p_r, &s);
-    } else if (s_r < xt) {
-        s.rho = rho_r;
-        s.u = u_r;
-        s.w = w_r;
-        s.e = e_r;
-    } else {
-        return -1;
-    }
-    out->rho = s.rho;
-    out->u = s.u * cos_t - s.w * sin_t;
-    out->w = s.u * sin_t + s.w * cos_t;
-    out->e = s.e;
+    /* the fan's four regions, the first that holds xt: the value of the
+     * last region overridden by the earlier ones' (one select each, so
+     * that the choice stays a select where the loop is vectorised) */
+    struct riemann_star sl, sr;
+    riemann_star_side(s_l, s_star, rho_l, u_l, w_l, e_l, p_l, &sl);
+    riemann_star_side(s_r, s_star, rho_r, u_r, w_r, e_r, p_r, &sr);
+    const int in_l = s_l > xt, in_sl = s_star >= xt, in_sr = s_r >= xt, in_r = s_r < xt;
+    sph_real s_rho = rho_r, s_u = u_r, s_w = w_r, s_e = e_r;
+#define RIEMANN_OVERRIDE(in, rho_, u_, w_, e_)                                                    \
+    s_rho = (in) ? (rho_) : s_rho;                                                                \
+    s_u = (in) ? (u_) : s_u;                                                                      \
+    s_w = (in) ? (w_) : s_w;                                                                      \
+    s_e = (in) ? (e_) : s_e;
+    RIEMANN_OVERRIDE(in_sr, sr.rho, sr.u, sr.w, sr.e)
+    RIEMANN_OVERRIDE(in_sl, sl.rho, sl.u, sl.w, sl.e)
+    RIEMANN_OVERRIDE(in_l, rho_l, u_l, w_l, e_l)
+#undef RIEMANN_OVERRIDE
+    out->rho = s_rho;
+    out->u = s_u * cos_t - s_w * sin_t;
+    out->w = s_u * sin_t + s_w * cos_t;
+    out->e = s_e;
     out->u0 = u0;
     out->w0 = w0;
     const sph_real te = out->e / out->rho - R(0.5) * (out->u * out->u + out->w * out->w);
     sph_real c_a;
-    eos_eval(run, out->rho, te, &out->p, &c_a);
-    return 0;
+    eos_eval_of(&run->par, eos, out->rho, te, &out->p, &c_a);
+    return ((in_l | in_sl | in_sr | in_r) ? 0 : RIEMANN_NO_STATE) | (x.slow ? RIEMANN_SLOW : 0);
+}
+
+/* the run's equation of state, the cube root of pow; returns 0 or -1
+ * (no state) */
+SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real sin_t,
+                             const struct riemann_side *l, const struct riemann_side *r,
+                             struct riemann_star *out)
+{
+    return riemann_hllc_x(run, SPH_OPT(run, eos), 0, cos_t, sin_t, l, r, out) ? -1 : 0;
 }
 
 #endif

@@ -26,19 +26,85 @@
 #include "../shares.h"
 #include "riemann_hllc.h"
 
+/* The terms a fluid pair adds to each of its particles' sums, in the
+ * order they are added: a sum named twice takes its two terms one after
+ * the other (the flux, then the viscosity). Every term is stored with its
+ * sign and added: a - t and a + (-t) round alike. */
+#define RIEMANN_TERM_LIST(X)                                                                      \
+    X(AX_FLUX, ax)                                                                                \
+    X(AZ_FLUX, az)                                                                                \
+    X(G_RHO_X, g_rho_x)                                                                           \
+    X(G_RHO_Z, g_rho_z)                                                                           \
+    X(G_MU_X, g_mu_x)                                                                             \
+    X(G_MU_Z, g_mu_z)                                                                             \
+    X(G_MW_X, g_mw_x)                                                                             \
+    X(G_MW_Z, g_mw_z)                                                                             \
+    X(G_E_X, g_e_x)                                                                               \
+    X(G_E_Z, g_e_z)                                                                               \
+    X(AX_VISC, ax)                                                                                \
+    X(AZ_VISC, az)                                                                                \
+    X(AR, ar)                                                                                     \
+    X(AVOL, avol)                                                                                 \
+    X(ATE, ate)                                                                                   \
+    X(UX, ux)                                                                                     \
+    X(WX, wx)
+/* the sums those terms go to, each once */
+#define RIEMANN_SUM_LIST(X)                                                                       \
+    X(ax) X(az) X(g_rho_x) X(g_rho_z) X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z)  \
+        X(ar) X(avol) X(ate) X(ux) X(wx)
+#define RIEMANN_TERM_ENUM(NAME, field) RT_##NAME,
+enum { RIEMANN_TERM_LIST(RIEMANN_TERM_ENUM) RT_COUNT };
+#undef RIEMANN_TERM_ENUM
+
+/* The default build defers the pairs: the sweep appends them to its
+ * thread's batch (every kind, in the order found), and the batch runs
+ * when full or where the sweep's phase ends (sweep.h: SWEEP_FLUSH): the
+ * fluid pairs' terms in one vectorised pass over them, then every pair's
+ * terms added in the order found (the wall and contact pairs computed
+ * there), so each sum takes the terms in the order of the pair-by-pair
+ * sweep. 64 pairs: their terms fill 17 KB. */
+#define RIEMANN_BATCH_CAP 64
+struct riemann_batch {
+    int n, nf;
+    /* every pair in the order found; fluid: its place among the fluid
+     * pairs, or -1 */
+    int i[RIEMANN_BATCH_CAP], j[RIEMANN_BATCH_CAP], fluid[RIEMANN_BATCH_CAP];
+    sph_pos drx[RIEMANN_BATCH_CAP], drz[RIEMANN_BATCH_CAP];
+    sph_real rr2[RIEMANN_BATCH_CAP];
+    /* the fluid pairs, and what the terms pass gives them: the status
+     * (riemann_hllc_x), v.r/(r^2 + eta^2), the terms */
+    _Alignas(64) int fi[RIEMANN_BATCH_CAP];
+    _Alignas(64) int fj[RIEMANN_BATCH_CAP];
+    _Alignas(64) int status[RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_pos fdrx[RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_pos fdrz[RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_real frr2[RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_real vdt[RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_real ti[RT_COUNT][RIEMANN_BATCH_CAP];
+    _Alignas(64) sph_real tj[RT_COUNT][RIEMANN_BATCH_CAP];
+};
+
+#if SPH_LEGACY_EXACT
+#define RIEMANN_BATCH_INIT(c) ((void)0)
+#else
+#define RIEMANN_BATCH_INIT(c) ((c)->b.n = (c)->b.nf = 0)
+#endif
 struct riemann_ctx {
     sph_real visc_dt;
     int failed, fail_i, fail_j; /* a pair the Riemann solver found no state for */
+#if !SPH_LEGACY_EXACT
+    struct riemann_batch b;
+#endif
 };
 
 /* the states of the pair (i, j) at their midpoint: the particles' own
  * (first order) or extrapolated along the last sweep's gradients, limited */
-static inline void riemann_sides(const struct sph_run *run, int i, int j, sph_real drho,
-                                 sph_real drhou, sph_real drhow, sph_real de,
-                                 struct riemann_side *l, struct riemann_side *r)
+SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, int j,
+                               sph_real drho, sph_real drhou, sph_real drhow, sph_real de,
+                               struct riemann_side *l, struct riemann_side *r)
 {
     const struct sph_particles *p = &run->p;
-    if (!run->par.tvd) {
+    if (!tvd) {
         *l = (struct riemann_side){p->rho[i], p->u[i], p->w[i], p->etot[i]};
         *r = (struct riemann_side){p->rho[j], p->u[j], p->w[j], p->etot[j]};
         return;
@@ -72,14 +138,19 @@ static inline void riemann_sides(const struct sph_run *run, int i, int j, sph_re
     r->e = p->etot[j] - le_j;
 }
 
-/* the fluid pair (i, j) */
-static inline void riemann_fluid_pair(struct sph_run *run, struct riemann_ctx *ctx, int i, int j,
-                                      sph_pos drx, sph_pos drz, sph_real rr2, sph_real dux,
-                                      sph_real duz, sph_real wab, sph_real frx, sph_real frz,
-                                      sph_real one_over_rhobar)
+/* The terms of the fluid pair (i, j) (W and grad W given) into ti[t *
+ * stride] and tj[t * stride]; returns riemann_hllc_x's status (where it
+ * found no state the terms are not to be added). eos, fast, tvd: the
+ * options, constants in the batches' instantiations. */
+SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const int eos, const int fast,
+                                    const int tvd, int i, int j, sph_pos drx, sph_pos drz,
+                                    sph_real rr2, sph_real wab, sph_real frx, sph_real frz,
+                                    sph_real *ti, sph_real *tj, int stride)
 {
     const struct sph_params *k = &run->par;
-    struct sph_particles *p = &run->p;
+    const struct sph_particles *p = &run->p;
+    const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
+    const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
     const sph_real drho = p->rho[i] - p->rho[j];
     const sph_real drhou = (p->vrhou[i] / p->pvol[i]) - (p->vrhou[j] / p->pvol[j]);
     const sph_real drhow = (p->vrhow[i] / p->pvol[i]) - (p->vrhow[j] / p->pvol[j]);
@@ -87,71 +158,79 @@ static inline void riemann_fluid_pair(struct sph_run *run, struct riemann_ctx *c
     const sph_real one_over_rad = R(1.0) / r_sqrt(rr2);
     const sph_real sin_t = (sph_real)(-drz * one_over_rad), cos_t = (sph_real)(-drx * one_over_rad);
     struct riemann_side l, r;
-    riemann_sides(run, i, j, drho, drhou, drhow, de, &l, &r);
+    riemann_sides(run, tvd, i, j, drho, drhou, drhow, de, &l, &r);
     struct riemann_star a;
-    if (riemann_hllc(run, cos_t, sin_t, &l, &r, &a)) {
-        if (!ctx->failed) {
-            ctx->failed = 1;
-            ctx->fail_i = i;
-            ctx->fail_j = j;
-        }
-        return;
-    }
+    const int status = riemann_hllc_x(run, eos, fast, cos_t, sin_t, &l, &r, &a);
+#define RT_I(NAME) ti[RT_##NAME * stride]
+#define RT_J(NAME) tj[RT_##NAME * stride]
     const sph_real fx1 = a.rho * a.u * (a.u - a.u0) + a.p, fx2 = a.rho * a.w * (a.u - a.u0);
     const sph_real fz1 = a.rho * a.u * (a.w - a.w0), fz2 = a.rho * a.w * (a.w - a.w0) + a.p;
     /* 2 V_other grad W, as each side sees it (one gradient: no correction) */
     const sph_real gx_j = p->pvol[j] * R(2.0) * frx, gz_j = p->pvol[j] * R(2.0) * frz;
     const sph_real gx_i = p->pvol[i] * R(2.0) * frx, gz_i = p->pvol[i] * R(2.0) * frz;
-    p->ax[i] = p->ax[i] - (fx1 * gx_j + fx2 * gz_j);
-    p->az[i] = p->az[i] - (fz1 * gx_j + fz2 * gz_j);
-    p->ax[j] = p->ax[j] + (fx1 * gx_i + fx2 * gz_i);
-    p->az[j] = p->az[j] + (fz1 * gx_i + fz2 * gz_i);
+    RT_I(AX_FLUX) = -(fx1 * gx_j + fx2 * gz_j);
+    RT_I(AZ_FLUX) = -(fz1 * gx_j + fz2 * gz_j);
+    RT_J(AX_FLUX) = fx1 * gx_i + fx2 * gz_i;
+    RT_J(AZ_FLUX) = fz1 * gx_i + fz2 * gz_i;
 
     /* the CSPH gradients: sum_j V_j (phi_j - phi_i) grad_i W */
     const sph_real fnx_i = p->pvol[j] * frx, fnz_i = p->pvol[j] * frz;
     const sph_real fnx_j = p->pvol[i] * frx, fnz_j = p->pvol[i] * frz;
-    p->g_rho_x[i] = p->g_rho_x[i] - drho * fnx_i;
-    p->g_rho_z[i] = p->g_rho_z[i] - drho * fnz_i;
-    p->g_mu_x[i] = p->g_mu_x[i] - drhou * fnx_i;
-    p->g_mu_z[i] = p->g_mu_z[i] - drhou * fnz_i;
-    p->g_mw_x[i] = p->g_mw_x[i] - drhow * fnx_i;
-    p->g_mw_z[i] = p->g_mw_z[i] - drhow * fnz_i;
-    p->g_rho_x[j] = p->g_rho_x[j] - drho * fnx_j;
-    p->g_rho_z[j] = p->g_rho_z[j] - drho * fnz_j;
-    p->g_mu_x[j] = p->g_mu_x[j] - drhou * fnx_j;
-    p->g_mu_z[j] = p->g_mu_z[j] - drhou * fnz_j;
-    p->g_mw_x[j] = p->g_mw_x[j] - drhow * fnx_j;
-    p->g_mw_z[j] = p->g_mw_z[j] - drhow * fnz_j;
-    p->g_e_x[i] = p->g_e_x[i] - de * fnx_i;
-    p->g_e_z[i] = p->g_e_z[i] - de * fnz_i;
-    p->g_e_x[j] = p->g_e_x[j] - de * fnx_j;
-    p->g_e_z[j] = p->g_e_z[j] - de * fnz_j;
+    RT_I(G_RHO_X) = -(drho * fnx_i);
+    RT_I(G_RHO_Z) = -(drho * fnz_i);
+    RT_I(G_MU_X) = -(drhou * fnx_i);
+    RT_I(G_MU_Z) = -(drhou * fnz_i);
+    RT_I(G_MW_X) = -(drhow * fnx_i);
+    RT_I(G_MW_Z) = -(drhow * fnz_i);
+    RT_J(G_RHO_X) = -(drho * fnx_j);
+    RT_J(G_RHO_Z) = -(drho * fnz_j);
+    RT_J(G_MU_X) = -(drhou * fnx_j);
+    RT_J(G_MU_Z) = -(drhou * fnz_j);
+    RT_J(G_MW_X) = -(drhow * fnx_j);
+    RT_J(G_MW_Z) = -(drhow * fnz_j);
+    RT_I(G_E_X) = -(de * fnx_i);
+    RT_I(G_E_Z) = -(de * fnz_i);
+    RT_J(G_E_X) = -(de * fnx_j);
+    RT_J(G_E_Z) = -(de * fnz_j);
 
     /* laminar viscosity (Lo & Shao 2002); r . grad W in position precision */
     const sph_pos rg = drx * frx + drz * frz;
     const sph_real temp =
         (sph_real)(R(2.0) * k->viscos_val * one_over_rhobar * (rg / (rr2 + k->eta2)));
-    p->ax[i] = p->ax[i] + p->m[j] * temp * dux;
-    p->az[i] = p->az[i] + p->m[j] * temp * duz;
-    p->ax[j] = p->ax[j] - p->m[i] * temp * dux;
-    p->az[j] = p->az[j] - p->m[i] * temp * duz;
+    RT_I(AX_VISC) = p->m[j] * temp * dux;
+    RT_I(AZ_VISC) = p->m[j] * temp * duz;
+    RT_J(AX_VISC) = -(p->m[i] * temp * dux);
+    RT_J(AZ_VISC) = -(p->m[i] * temp * duz);
 
     const sph_real d2a_i = (a.u - a.u0) * gx_i + (a.w - a.w0) * gz_i;
     const sph_real d2a_j = (a.u - a.u0) * gx_j + (a.w - a.w0) * gz_j;
-    p->ar[i] = p->ar[i] - a.rho * d2a_j;
-    p->ar[j] = p->ar[j] + a.rho * d2a_i;
+    RT_I(AR) = -(a.rho * d2a_j);
+    RT_J(AR) = a.rho * d2a_i;
     const sph_real d2 = dux * frx + duz * frz;
-    p->avol[i] = p->avol[i] - d2 * p->pvol[j];
-    p->avol[j] = p->avol[j] - d2 * p->pvol[i];
-    p->ate[i] = p->ate[i] - (a.e * d2a_j + a.p * (a.u * gx_j + a.w * gz_j));
-    p->ate[j] = p->ate[j] + (a.e * d2a_i + a.p * (a.u * gx_i + a.w * gz_i));
+    RT_I(AVOL) = -(d2 * p->pvol[j]);
+    RT_J(AVOL) = -(d2 * p->pvol[i]);
+    RT_I(ATE) = -(a.e * d2a_j + a.p * (a.u * gx_j + a.w * gz_j));
+    RT_J(ATE) = a.e * d2a_i + a.p * (a.u * gx_i + a.w * gz_i);
 
     /* XSPH */
     const sph_real xj = p->m[j] * wab * one_over_rhobar, xi = p->m[i] * wab * one_over_rhobar;
-    p->ux[i] = p->ux[i] - dux * xj;
-    p->wx[i] = p->wx[i] - duz * xj;
-    p->ux[j] = p->ux[j] + dux * xi;
-    p->wx[j] = p->wx[j] + duz * xi;
+    RT_I(UX) = -(dux * xj);
+    RT_I(WX) = -(duz * xj);
+    RT_J(UX) = dux * xi;
+    RT_J(WX) = duz * xi;
+#undef RT_I
+#undef RT_J
+    return status;
+}
+
+/* the first pair the solver found no state for, in the sweep's order */
+static inline void riemann_note_failure(struct riemann_ctx *ctx, int i, int j)
+{
+    if (!ctx->failed) {
+        ctx->failed = 1;
+        ctx->fail_i = i;
+        ctx->fail_j = j;
+    }
 }
 
 /* the wall force on fluid particle f from boundary particle b ((drx, drz)
@@ -211,28 +290,191 @@ static inline void riemann_contact_pair(struct sph_run *run, int i, int j, sph_p
     }
 }
 
-SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int i, int j,
-                              sph_pos drx, sph_pos drz, sph_real rr2)
+/* v.r/(r^2 + eta^2) of a pair, for the time step */
+SPH_PAIR_FN sph_real riemann_visc_dt(const struct sph_run *run, int i, int j, sph_pos drx,
+                                     sph_pos drz, sph_real rr2)
 {
-    const struct sph_params *k = &run->par;
     const struct sph_particles *p = &run->p;
-    const int nb = k->nb;
     const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
-    sph_real wab, frx, frz;
-    kernel_eval(k, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
-    const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
     const sph_real dot = (sph_real)(drx * dux + drz * duz);
-    ctx->visc_dt = r_max(dot / (rr2 + k->eta2), ctx->visc_dt);
-    if (i >= nb && j >= nb)
-        riemann_fluid_pair(run, ctx, i, j, drx, drz, rr2, dux, duz, wab, frx, frz,
-                           one_over_rhobar);
-    else if (i >= nb)
+    return dot / (rr2 + run->par.eta2);
+}
+
+/* a pair with a boundary particle: the wall force, or the contact of
+ * two boundary particles */
+static inline void riemann_boundary_pair(struct sph_run *run, int i, int j, sph_pos drx,
+                                         sph_pos drz)
+{
+    const struct sph_particles *p = &run->p;
+    const int nb = run->par.nb;
+    const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
+    if (i >= nb)
         riemann_wall_pair(run, i, j, drx, drz, dux, duz);
     else if (j >= nb)
         riemann_wall_pair(run, j, i, -drx, -drz, -dux, -duz);
     else
         riemann_contact_pair(run, i, j, drx, drz, dux, duz);
 }
+
+#if SPH_LEGACY_EXACT
+/* the pair's terms added where it is found, in the legacy's statement
+ * order */
+SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int i, int j,
+                              sph_pos drx, sph_pos drz, sph_real rr2)
+{
+    const struct sph_params *k = &run->par;
+    struct sph_particles *p = &run->p;
+    const int nb = k->nb;
+    ctx->visc_dt = r_max(riemann_visc_dt(run, i, j, drx, drz, rr2), ctx->visc_dt);
+    if (i < nb || j < nb) {
+        riemann_boundary_pair(run, i, j, drx, drz);
+        return;
+    }
+    sph_real wab, frx, frz, ti[RT_COUNT], tj[RT_COUNT];
+    kernel_eval(k, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
+    if (riemann_fluid_terms(run, SPH_OPT(run, eos), 0, k->tvd, i, j, drx, drz, rr2, wab, frx, frz,
+                            ti, tj, 1)) {
+        riemann_note_failure(ctx, i, j);
+        return;
+    }
+#define RIEMANN_ADD(NAME, field)                                                                  \
+    p->field[i] = p->field[i] + ti[RT_##NAME];                                                    \
+    p->field[j] = p->field[j] + tj[RT_##NAME];
+    RIEMANN_TERM_LIST(RIEMANN_ADD)
+#undef RIEMANN_ADD
+}
+#else
+/* The fluid pairs' terms of batch b: one loop per kernel, with the
+ * equation of state and the reconstruction constants (the Tait equation,
+ * the fast cube root: vectorised), each pair the cube root took out of
+ * its range again with pow */
+#define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, TVD)                                                   \
+    RIEMANN_SIMD_##FAST for (int q = 0; q < b->nf; q++)                                           \
+    {                                                                                             \
+        sph_real w_, fx_, fz_;                                                                    \
+        KFN(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);                              \
+        b->vdt[q] = riemann_visc_dt(run, b->fi[q], b->fj[q], b->fdrx[q], b->fdrz[q], b->frr2[q]); \
+        b->status[q] =                                                                            \
+            riemann_fluid_terms(run, EOS, FAST, TVD, b->fi[q], b->fj[q], b->fdrx[q], b->fdrz[q],  \
+                                b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
+                                RIEMANN_BATCH_CAP);                                               \
+    }
+#define RIEMANN_SIMD_1 _Pragma("omp simd")
+#define RIEMANN_SIMD_0
+#define RIEMANN_DEFINE_TERMS(KNAME, kname)                                                        \
+    static void riemann_terms_##kname(const struct sph_run *run, struct riemann_batch *b)         \
+    {                                                                                             \
+        const struct sph_params *k = &run->par;                                                   \
+        if (SPH_OPT(run, eos) == EOS_TAIT) {                                                      \
+            if (k->tvd)                                                                           \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 1)                                \
+            else                                                                                  \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 0)                                \
+        } else {                                                                                  \
+            RIEMANN_TERMS_LOOP(kernel_##kname, SPH_OPT(run, eos), 0, k->tvd)                      \
+        }                                                                                         \
+        for (int q = 0; q < b->nf; q++)                                                           \
+            if (b->status[q] & RIEMANN_SLOW) {                                                    \
+                sph_real w_, fx_, fz_;                                                            \
+                kernel_##kname(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);           \
+                b->status[q] = riemann_fluid_terms(                                               \
+                    run, SPH_OPT(run, eos), 0, k->tvd, b->fi[q], b->fj[q], b->fdrx[q],            \
+                    b->fdrz[q], b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
+                    RIEMANN_BATCH_CAP);                                                           \
+            }                                                                                     \
+    }
+SPH_KERNEL_LIST(SPH_OPTION_EACH, RIEMANN_DEFINE_TERMS)
+#undef RIEMANN_DEFINE_TERMS
+#undef RIEMANN_TERMS_LOOP
+#undef RIEMANN_SIMD_1
+#undef RIEMANN_SIMD_0
+
+/* Runs and empties the batch: the fluid pairs' terms, then every pair in
+ * the order found. The sums of i stay in registers over its consecutive
+ * fluid pairs (no other pair of the run touches them). */
+static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
+{
+    struct riemann_batch *b = &ctx->b;
+    struct sph_particles *p = &run->p;
+    if (b->n == 0)
+        return;
+    if (b->nf > 0) {
+#define RIEMANN_KERNEL_CALL(KNAME, kname) riemann_terms_##kname(run, b);
+        switch (SPH_OPT(run, kernel)) {
+            SPH_KERNEL_LIST(SPH_OPTION_CASE, RIEMANN_KERNEL_CALL)
+        }
+#undef RIEMANN_KERNEL_CALL
+    }
+    int cur = -1;
+#define RIEMANN_HELD(field) sph_real h_##field = R(0.0);
+    RIEMANN_SUM_LIST(RIEMANN_HELD)
+#undef RIEMANN_HELD
+#define RIEMANN_LOAD(field) h_##field = p->field[cur];
+#define RIEMANN_STORE(field) p->field[cur] = h_##field;
+    for (int q = 0; q < b->n; q++) {
+        const int f = b->fluid[q], i = b->i[q], j = b->j[q];
+        if (f < 0) {
+            if (cur >= 0) {
+                RIEMANN_SUM_LIST(RIEMANN_STORE)
+                cur = -1;
+            }
+            ctx->visc_dt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]),
+                                 ctx->visc_dt);
+            riemann_boundary_pair(run, i, j, b->drx[q], b->drz[q]);
+            continue;
+        }
+        ctx->visc_dt = r_max(b->vdt[f], ctx->visc_dt);
+        if (b->status[f] & RIEMANN_NO_STATE) {
+            riemann_note_failure(ctx, i, j);
+            continue;
+        }
+        if (i != cur) {
+            if (cur >= 0) {
+                RIEMANN_SUM_LIST(RIEMANN_STORE)
+            }
+            cur = i;
+            RIEMANN_SUM_LIST(RIEMANN_LOAD)
+        }
+#define RIEMANN_ADD(NAME, field)                                                                  \
+    h_##field = h_##field + b->ti[RT_##NAME][f];                                                  \
+    p->field[j] = p->field[j] + b->tj[RT_##NAME][f];
+        RIEMANN_TERM_LIST(RIEMANN_ADD)
+#undef RIEMANN_ADD
+    }
+    if (cur >= 0) {
+        RIEMANN_SUM_LIST(RIEMANN_STORE)
+    }
+#undef RIEMANN_LOAD
+#undef RIEMANN_STORE
+    b->n = b->nf = 0;
+}
+
+/* the pair appended to the thread's batch (run when full) */
+SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int i, int j,
+                              sph_pos drx, sph_pos drz, sph_real rr2)
+{
+    struct riemann_batch *b = &ctx->b;
+    const int nb = run->par.nb, q = b->n++;
+    b->i[q] = i;
+    b->j[q] = j;
+    b->drx[q] = drx;
+    b->drz[q] = drz;
+    b->rr2[q] = rr2;
+    if (i >= nb && j >= nb) {
+        const int f = b->nf++;
+        b->fluid[q] = f;
+        b->fi[f] = i;
+        b->fj[f] = j;
+        b->fdrx[f] = drx;
+        b->fdrz[f] = drz;
+        b->frr2[f] = rr2;
+    } else {
+        b->fluid[q] = -1;
+    }
+    if (b->n == RIEMANN_BATCH_CAP)
+        riemann_flush(run, ctx);
+}
+#endif
 
 /* Before the pairs, each thread on its share: the sums zeroed, the
  * gradients of the last sweep kept for the reconstruction */
@@ -293,21 +535,28 @@ static void riemann_after(struct sph_run *run)
 #define SWEEP_NAME riemann_sweep
 #define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) riemann_pair(run, ctx, i, j, drx, drz, rr2)
 #define SWEEP_CTX_TYPE struct riemann_ctx
-#define SWEEP_CTX_INIT(run, c) (*(c) = (struct riemann_ctx){R(0.0), 0, 0, 0})
+#define SWEEP_CTX_INIT(run, c)                                                                    \
+    ((c)->visc_dt = R(0.0), (c)->failed = (c)->fail_i = (c)->fail_j = 0, RIEMANN_BATCH_INIT(c))
 #define SWEEP_CTX_MERGE(run, ctx, c)                                                              \
     do {                                                                                          \
         (ctx)->visc_dt = r_max((c)->visc_dt, (ctx)->visc_dt);                                     \
-        if ((c)->failed && !(ctx)->failed)                                                        \
-            *(ctx) = (struct riemann_ctx){(ctx)->visc_dt, 1, (c)->fail_i, (c)->fail_j};           \
+        if ((c)->failed)                                                                          \
+            riemann_note_failure(ctx, (c)->fail_i, (c)->fail_j);                                  \
     } while (0)
 #define SWEEP_BEFORE(run) riemann_before(run)
 #define SWEEP_AFTER(run) riemann_after(run)
 #define SWEEP_BOUNDARY_PAIRS(run) ((run)->bodies.n > 0)
+#if !SPH_LEGACY_EXACT
+#define SWEEP_FLUSH(run, ctx) riemann_flush(run, ctx)
+#endif
 #include "../sweep.h"
 
 enum sph_status riemann_forces(struct sph_run *run, struct sph_err *err)
 {
-    struct riemann_ctx ctx = {run->visc_dt, 0, 0, 0};
+    struct riemann_ctx ctx;
+    ctx.visc_dt = run->visc_dt;
+    ctx.failed = ctx.fail_i = ctx.fail_j = 0;
+    RIEMANN_BATCH_INIT(&ctx);
     struct sph_bodies *bs = &run->bodies;
     for (size_t b = 0; b < bs->n; b++) {
         bs->v[b].x_fric = bs->v[b].z_fric = R(0.0);
