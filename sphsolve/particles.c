@@ -22,7 +22,7 @@
     X(vte_o)
 #define RIEMANN_FIELDS(X)                                                                         \
     X(g_rho_x) X(g_rho_z) X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z) X(go_rho_x)   \
-    X(go_rho_z) X(go_mu_x) X(go_mu_z) X(go_mw_x) X(go_mw_z) X(go_e_x) X(go_e_z)
+    X(go_rho_z) X(go_mu_x) X(go_mu_z) X(go_mw_x) X(go_mw_z) X(go_e_x) X(go_e_z) X(mu) X(mw)
 #define OPTIONAL_FIELDS(X)                                                                        \
     SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
     KGC_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)

@@ -96,8 +96,11 @@ struct sph_particles {
     /* only with a Riemann formulation: the CSPH gradients (x and z) of the
      * four fields the MUSCL reconstruction extrapolates (conservative: rho,
      * rho u, rho w, E), summed by each force sweep (g*) and those of the
-     * sweep before, which the reconstruction reads (go*) */
+     * sweep before, which the reconstruction reads (go*); and the
+     * momentum per volume rho u, rho w of each fluid particle, formed
+     * before each sweep's pairs (every pair reads it) */
     sph_real *g_rho_x, *g_rho_z, *g_mu_x, *g_mu_z, *g_mw_x, *g_mw_z, *g_e_x, *g_e_z;
+    sph_real *mu, *mw;
     sph_real *go_rho_x, *go_rho_z, *go_mu_x, *go_mu_z, *go_mw_x, *go_mw_z, *go_e_x, *go_e_z;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for

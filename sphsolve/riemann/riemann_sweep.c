@@ -28,9 +28,11 @@
 
 /* The terms a fluid pair adds to each of its particles' sums, in the
  * order they are added: a sum named twice takes its two terms one after
- * the other (the flux, then the viscosity). Every term is stored with its
- * sign and added: a - t and a + (-t) round alike. */
-#define RIEMANN_TERM_LIST(X)                                                                      \
+ * the other (the flux, then the viscosity; the default build adds their
+ * sum: RIEMANN_FOLDED_LIST). Every term is stored with its sign and
+ * added: a - t and a + (-t) round alike. */
+#define RIEMANN_TERM_LIST(X) RIEMANN_FOLDED_LIST(X) X(AX_VISC, ax) X(AZ_VISC, az)
+#define RIEMANN_FOLDED_LIST(X)                                                                    \
     X(AX_FLUX, ax)                                                                                \
     X(AZ_FLUX, az)                                                                                \
     X(G_RHO_X, g_rho_x)                                                                           \
@@ -41,8 +43,6 @@
     X(G_MW_Z, g_mw_z)                                                                             \
     X(G_E_X, g_e_x)                                                                               \
     X(G_E_Z, g_e_z)                                                                               \
-    X(AX_VISC, ax)                                                                                \
-    X(AZ_VISC, az)                                                                                \
     X(AR, ar)                                                                                     \
     X(AVOL, avol)                                                                                 \
     X(ATE, ate)                                                                                   \
@@ -100,8 +100,9 @@ struct riemann_ctx {
 /* the states of the pair (i, j) at their midpoint: the particles' own
  * (first order) or extrapolated along the last sweep's gradients, limited */
 SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, int j,
-                               sph_real drho, sph_real drhou, sph_real drhow, sph_real de,
-                               struct riemann_side *l, struct riemann_side *r)
+                               sph_pos drx, sph_pos drz, sph_real drho, sph_real drhou,
+                               sph_real drhow, sph_real de, struct riemann_side *l,
+                               struct riemann_side *r)
 {
     const struct sph_particles *p = &run->p;
     if (!tvd) {
@@ -109,9 +110,17 @@ SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, 
         *r = (struct riemann_side){p->rho[j], p->u[j], p->w[j], p->etot[j]};
         return;
     }
+#if SPH_LEGACY_EXACT
     const sph_pos x_av = R(0.5) * (p->x[i] + p->x[j]), z_av = R(0.5) * (p->z[i] + p->z[j]);
     const sph_pos dx_i = x_av - p->x[i], dz_i = z_av - p->z[i];
     const sph_pos dx_j = -(x_av - p->x[j]), dz_j = -(z_av - p->z[j]);
+    (void)drx;
+    (void)drz;
+#else
+    /* the midpoint from the pair's separation: exact halves, and the
+     * image's side across an x-periodic seam */
+    const sph_pos dx_i = R(-0.5) * drx, dz_i = R(-0.5) * drz, dx_j = dx_i, dz_j = dz_i;
+#endif
 #define RIEMANN_EXTRAP(gx, gz, k, dx, dz) ((sph_real)(p->gx[k] * (dx) + p->gz[k] * (dz)))
     const sph_real du_i = RIEMANN_EXTRAP(go_mu_x, go_mu_z, i, dx_i, dz_i);
     const sph_real dw_i = RIEMANN_EXTRAP(go_mw_x, go_mw_z, i, dx_i, dz_i);
@@ -152,13 +161,12 @@ SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const int eos, co
     const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
     const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
     const sph_real drho = p->rho[i] - p->rho[j];
-    const sph_real drhou = (p->vrhou[i] / p->pvol[i]) - (p->vrhou[j] / p->pvol[j]);
-    const sph_real drhow = (p->vrhow[i] / p->pvol[i]) - (p->vrhow[j] / p->pvol[j]);
+    const sph_real drhou = p->mu[i] - p->mu[j], drhow = p->mw[i] - p->mw[j];
     const sph_real de = p->etot[i] - p->etot[j];
     const sph_real one_over_rad = R(1.0) / r_sqrt(rr2);
     const sph_real sin_t = (sph_real)(-drz * one_over_rad), cos_t = (sph_real)(-drx * one_over_rad);
     struct riemann_side l, r;
-    riemann_sides(run, tvd, i, j, drho, drhou, drhow, de, &l, &r);
+    riemann_sides(run, tvd, i, j, drx, drz, drho, drhou, drhow, de, &l, &r);
     struct riemann_star a;
     const int status = riemann_hllc_x(run, eos, fast, cos_t, sin_t, &l, &r, &a);
 #define RT_I(NAME) ti[RT_##NAME * stride]
@@ -218,6 +226,12 @@ SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const int eos, co
     RT_I(WX) = -(duz * xj);
     RT_J(UX) = dux * xi;
     RT_J(WX) = duz * xi;
+#if !SPH_LEGACY_EXACT
+    RT_I(AX_FLUX) = RT_I(AX_FLUX) + RT_I(AX_VISC);
+    RT_I(AZ_FLUX) = RT_I(AZ_FLUX) + RT_I(AZ_VISC);
+    RT_J(AX_FLUX) = RT_J(AX_FLUX) + RT_J(AX_VISC);
+    RT_J(AZ_FLUX) = RT_J(AZ_FLUX) + RT_J(AZ_VISC);
+#endif
 #undef RT_I
 #undef RT_J
     return status;
@@ -438,7 +452,7 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
 #define RIEMANN_ADD(NAME, field)                                                                  \
     h_##field = h_##field + b->ti[RT_##NAME][f];                                                  \
     p->field[j] = p->field[j] + b->tj[RT_##NAME][f];
-        RIEMANN_TERM_LIST(RIEMANN_ADD)
+        RIEMANN_FOLDED_LIST(RIEMANN_ADD)
 #undef RIEMANN_ADD
     }
     if (cur >= 0) {
@@ -489,6 +503,8 @@ static void riemann_before(struct sph_run *run)
     for (size_t i = a; i < b; i++) {
         p->ax[i] = p->az[i] = p->ar[i] = p->avol[i] = p->ate[i] = R(0.0);
         p->ux[i] = p->wx[i] = R(0.0);
+        p->mu[i] = p->vrhou[i] / p->pvol[i];
+        p->mw[i] = p->vrhow[i] / p->pvol[i];
 #define RIEMANN_KEEP(f)                                                                           \
     p->go_##f[i] = p->g_##f[i];                                                                   \
     p->g_##f[i] = R(0.0);
