@@ -80,6 +80,40 @@ static void interaction_after(struct sph_run *run)
 #endif
 #define FORCE_BEFORE interaction_before
 
+#if SPH_LEGACY_EXACT
+/* With floating bodies, the legacy's body particle takes its pressure
+ * term times its own mass (a force), the other terms as they are (the
+ * viscous acceleration added to that force), and a fixed boundary
+ * particle no pressure term (its sums are not read): the pressure terms
+ * of the batch's pairs rewritten after the terms pass (legacy-exact
+ * builds keep every term apart). The default build gives a body particle
+ * its acceleration like any other and takes m times it for the force
+ * (interaction_forces). */
+static void dynamic_body_terms(const struct sph_run *run, struct pair_batch *b)
+{
+    const struct sph_particles *p = &run->p;
+    const int nb = run->par.nb;
+    const int *of = run->bodies.of;
+    if (run->bodies.n == 0)
+        return;
+    for (int q = 0; q < b->n; q++) {
+        const int i = b->i[q], j = b->j[q];
+        if (i < nb && of[p->id[i]] >= 0) {
+            b->ti[TERM_AX_P][q] = b->ti[TERM_AX_P][q] * p->m[i];
+            b->ti[TERM_AZ_P][q] = b->ti[TERM_AZ_P][q] * p->m[i];
+        }
+        if (j < nb && of[p->id[j]] >= 0) {
+            b->tj[TERM_AX_P][q] = b->tj[TERM_AX_P][q] * p->m[j];
+            b->tj[TERM_AZ_P][q] = b->tj[TERM_AZ_P][q] * p->m[j];
+        }
+    }
+}
+#define FORCE_WALLS dynamic_body_terms
+#endif
+
+/* floating bodies meet walls and each other as boundary particles do
+ * fluid ones: every pair of two boundary particles too */
+#define FORCE_BOUNDARY_PAIRS(run) ((run)->bodies.n > 0)
 #define FORCE_BODY dynamic
 #define FORCE_INPUTS PAIR_DYNAMIC_INPUTS
 #define FORCE_TERMS pair_dynamic_terms
@@ -87,6 +121,10 @@ static void interaction_after(struct sph_run *run)
 #undef FORCE_BODY
 #undef FORCE_INPUTS
 #undef FORCE_TERMS
+#undef FORCE_BOUNDARY_PAIRS
+#ifdef FORCE_WALLS
+#undef FORCE_WALLS
+#endif
 
 #define FORCE_BODY repulsive
 #define FORCE_INPUTS PAIR_REPULSIVE_INPUTS
@@ -120,6 +158,17 @@ void interaction_forces(struct sph_run *run)
     }
 #undef FORCE_RUN
     run->visc_dt = ctx.visc_dt;
+#if !SPH_LEGACY_EXACT
+    /* the bodies' particles' forces: m times their accelerations */
+    if (SPH_OPT(run, boundary) == BOUNDARY_DYNAMIC) {
+        struct sph_particles *p = &run->p;
+        for (int c = run->bodies.nbfm; run->bodies.n > 0 && c < run->par.nb; c++) {
+            const size_t s = (size_t)p->slot[c];
+            p->ax[s] = p->m[s] * p->ax[s];
+            p->az[s] = p->m[s] * p->az[s];
+        }
+    }
+#endif
 #if !SPH_PAIR_RECORDS
     if (SPH_OPT(run, viscosity) == VISCOSITY_LAMINAR_SPS)
         sps_stresses(run);

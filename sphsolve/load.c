@@ -552,11 +552,21 @@ static enum sph_status load_objects(struct sph_run *run, struct sph_err *err)
             st = SPH_OK; /* a bare flag line is fine */
             b = (struct sph_bodies_file){0};
         }
-        if (!st && b.flag == 1 && SPH_OPT(run, riemann) != RIEMANN_CONSERVATIVE)
+        const int integ = SPH_OPT(run, integrator);
+        if (!st && b.flag == 1 && SPH_OPT(run, riemann) != RIEMANN_CONSERVATIVE &&
+            SPH_OPT(run, boundary) != BOUNDARY_DYNAMIC)
             st = sph_fail(err, SPH_EINPUT,
-                          "%s:1: iopt_FloatingBodies: floating bodies run with the conservative "
-                          "Riemann formulation (iRiemannSolver = 1) in this version; expected 0, "
-                          "got '1'",
+                          "%s:1: iopt_FloatingBodies: floating bodies with repulsive boundaries "
+                          "run with the conservative Riemann formulation (iRiemannSolver = 1) in "
+                          "this version; expected 0, got '1'",
+                          path);
+        if (!st && b.flag == 1 && integ != INTEGRATOR_PREDICTOR_CORRECTOR &&
+            integ != INTEGRATOR_SYMPLECTIC)
+            st = sph_fail(err, SPH_EINPUT,
+                          "%s:1: iopt_FloatingBodies: floating bodies move with the "
+                          "predictor-corrector or the symplectic integrator (INDAT i_algorithm 1 "
+                          "or 3; the legacy's Verlet never moves them, its Beeman by half a "
+                          "step); expected 0, got '1'",
                           path);
         if (!st)
             st = bodies_init(run, &b, path, err);

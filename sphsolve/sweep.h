@@ -42,11 +42,14 @@
  *                              points the batched form drains its batches
  *                              (the end of each phase, before any other
  *                              thread may add to the same particles)
+ * and, for either form, optionally
  *   SWEEP_BOUNDARY_PAIRS(run)  an expression: where true, the pairs of two
  *                              boundary particles too (floating bodies
  *                              touch walls and each other), in the
  *                              boundary pass, each cell's boundary list
- *                              before its fluid list
+ *                              before its fluid list (in the strips:
+ *                              each boundary particle's boundary
+ *                              neighbours before its fluid ones)
  * and, for either form, optionally
  *   SWEEP_BEFORE(run) / SWEEP_AFTER(run): run by every thread of the
  *     sweep's region, each on its own part, before the first pair (all
@@ -106,8 +109,8 @@
 #endif
 
 #ifdef SWEEP_BOUNDARY_PAIRS
-#ifdef SWEEP_BATCH
-#error "sweep.h: SWEEP_BOUNDARY_PAIRS is for the unbatched form (SWEEP_PAIR)"
+#if defined(SWEEP_BATCH) && defined(SWEEP_FLUID_ONLY)
+#error "sweep.h: SWEEP_BOUNDARY_PAIRS with a body that ignores the boundary (SWEEP_FLUID_ONLY)"
 #endif
 #define SWEEP_BB(run) (SWEEP_BOUNDARY_PAIRS(run))
 #else
@@ -381,6 +384,10 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
         if (SWEEP_BB(run))
             for (int ii = 0; ii < na; ii++) {
                 const int i = la[ii];
+#ifdef SWEEP_BATCH
+                const sph_pos xi_ = x[i], zi_ = z[i];
+                SWEEP_FIND(i, la, ii + 1, na);
+#else
                 const sph_pos xi = x[i], zi = z[i];
                 SWEEP_I_BEGIN(run, ctx, i);
                 for (int jj = ii + 1; jj < na; jj++) {
@@ -391,6 +398,7 @@ static void SWEEP_SELF(struct sph_run *run, SWEEP_CTX_TYPE *ctx, int k1, int j1)
                         SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2);
                 }
                 SWEEP_I_END(run, ctx, i);
+#endif
             }
 #endif
         SWEEP_CELLS(j1, j1, KIND_BOUNDARY, KIND_FLUID);
@@ -492,7 +500,7 @@ static void SWEEP_CAT(SWEEP_NAME, _strips)(struct sph_run *run, SWEEP_CTX_TYPE *
             for (int ii = st1[a]; ii < st1[a + 1]; ii++) {
                 const int i = l1[ii];
                 const sph_pos xi_ = x[i], zi_ = z[i];
-                for (int k2 = k1 == KIND_BOUNDARY ? KIND_FLUID : SWEEP_FIRST_KIND;
+                for (int k2 = k1 == KIND_BOUNDARY ? SWEEP_K2_FIRST(run, k1) : SWEEP_FIRST_KIND;
                      k2 <= KIND_FLUID; k2++) {
                     const int *st2 = c->start[k2];
                     /* in i's own cell: the same kind after i; for a boundary

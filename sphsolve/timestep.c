@@ -37,13 +37,44 @@ void timestep_merge(struct timestep_max *into, const struct timestep_max *m)
         into->cs = m->cs;
 }
 
-sph_real timestep_finish(struct sph_run *run, const struct timestep_max *m)
+/* The floating bodies' particles after the others (SOLVER_SPEC.md §3.1),
+ * in case order: their acceleration |F|/m, sound speed and speed. */
+static void timestep_bodies(const struct sph_run *run, struct timestep_max *m)
+{
+    const struct sph_particles *p = &run->p;
+    const struct sph_bodies *bs = &run->bodies;
+    if (bs->n == 0)
+        return;
+    for (int c = bs->nbfm; c < run->par.nb; c++) {
+        const size_t i = (size_t)p->slot[c];
+        const sph_real fa = r_sqrt(p->ax[i] * p->ax[i] + p->az[i] * p->az[i]) / p->m[i];
+        if (fa >= m->fa) {
+            m->i = (long)i;
+            m->fa = fa;
+        }
+        if (p->cs[i] >= m->cs)
+            m->cs = p->cs[i];
+        const sph_real v = r_sqrt(p->u[i] * p->u[i] + p->w[i] * p->w[i]);
+        if (v >= m->cs)
+            m->cs = v;
+    }
+    if (!(r_fabs(m->fa) > R(0.0)))
+        m->i = -1;
+}
+
+sph_real timestep_finish(struct sph_run *run, const struct timestep_max *m_others)
 {
     const struct sph_particles *p = &run->p;
     const struct sph_params *k = &run->par;
+    struct timestep_max all = *m_others, *m = &all;
+    timestep_bodies(run, m);
     sph_real fa_sqrt;
     if (m->i >= 0) {
-        sph_real ax = p->ax[m->i] + k->grx, az = p->az[m->i] + k->grz;
+        /* a body's particle holds a force: the legacy adds gravity to it
+         * as it is, the default build to the acceleration */
+        const int body = m->i < k->nb && run->bodies.n > 0 && run->bodies.of[p->id[m->i]] >= 0;
+        const sph_real scale = !SPH_LEGACY_EXACT && body ? R(1.0) / p->m[m->i] : R(1.0);
+        sph_real ax = p->ax[m->i] * scale + k->grx, az = p->az[m->i] * scale + k->grz;
         fa_sqrt = r_pow(ax * ax + az * az, R(0.25));
     } else {
         fa_sqrt = r_pow(k->grx * k->grx + k->grz * k->grz, R(0.25));

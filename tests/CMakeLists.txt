@@ -264,7 +264,7 @@ foreach(t agreement_Case1_2threads agreement_Case2_2threads agreement_Case3_whol
 endforeach()
 
 # results do not depend on the number of threads
-foreach(r "1;0.1" "2;0.1" "3;0.16" "6;0.16")
+foreach(r "1;0.1" "2;0.1" "3;0.16" "6;0.16" "8;0.1")
   list(GET r 0 c)
   list(GET r 1 tmax)
   sph_test(threads_identical_Case${c} LABEL agreement
@@ -380,7 +380,8 @@ sph_test(vorticity_Case1 LABEL agreement
                  ${SPH_CASES}/Case1/Case1.txt)
 # ---- reliability: exact resume after SIGKILL, output that cannot be written
 foreach(r "Case1;sphsolve;0.3" "Case1_legacy;sphsolve-legacy;0.3" "Case2;sphsolve;0.15"
-          "Case3;sphsolve;0.5" "Case4;sphsolve;0.125" "Case6;sphsolve;0.45")
+          "Case3;sphsolve;0.5" "Case4;sphsolve;0.125" "Case6;sphsolve;0.45"
+          "Case8;sphsolve;0.25")
   list(GET r 0 name)
   list(GET r 1 solver)
   list(GET r 2 tmax)
@@ -395,7 +396,8 @@ sph_test(resume_kill_periodic LABEL reliability
                  $<TARGET_FILE:sphcompare> ${CMAKE_CURRENT_SOURCE_DIR}/data/periodic_dam_break.txt 0.45)
 # the same code paths as resume_kill_Case1: the sanitizer pass leaves them out
 set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4
-                     resume_kill_Case6 resume_kill_periodic PROPERTIES LABELS "reliability;long")
+                     resume_kill_Case6 resume_kill_Case8 resume_kill_periodic
+                     PROPERTIES LABELS "reliability;long")
 # the legacy restart of a run with floating bodies (Floating_Bodies.RESTART)
 sph_test(restart_bodies_Case6 LABEL reliability
          COMMAND bash ${SCRIPTS}/restart_bodies.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>

@@ -42,7 +42,7 @@ static inline void conservative_derive_energy(struct sph_particles *p, size_t i)
  * (never in a run's first step, as the legacy) */
 static enum sph_status conservative_bodies(struct sph_run *run, sph_real dt2, struct sph_err *err)
 {
-    return run->itime > 0 ? bodies_move(run, dt2, err) : SPH_OK;
+    return bodies_stage(run, dt2, err);
 }
 
 /* The rates at t, the predictor's time step, the state saved and the half

@@ -6,6 +6,7 @@
 #include "integrator.h"
 
 #include "../eos/eos.h"
+#include "../objects/body.h"
 #include "../objects/objects.h"
 #include "../parallel.h"
 #include "../timestep.h"
@@ -37,8 +38,8 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     const sph_real dt2 = R(0.5) * run->dt;
     enum sph_status st;
 
-    /* predictor */
-    if ((st = stage_predict(run, err)))
+    /* predictor, then the floating bodies' half step */
+    if ((st = stage_predict(run, err)) || (st = bodies_stage(run, dt2, err)))
         return st;
 
     /* corrector */
@@ -73,5 +74,5 @@ enum sph_status predictor_corrector_step(struct sph_run *run, struct sph_err *er
     boundary_stage(run, &correct_half, run->dt, dt2);
     boundary_stage(run, &correct_final, run->dt, dt2);
     objects_move(run);
-    return SPH_OK;
+    return bodies_stage(run, dt2, err);
 }

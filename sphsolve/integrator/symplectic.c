@@ -9,6 +9,7 @@
 #include "integrator.h"
 
 #include "../eos/eos.h"
+#include "../objects/body.h"
 #include "../objects/objects.h"
 #include "../parallel.h"
 #include "../timestep.h"
@@ -39,8 +40,9 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
     const sph_real dt = run->dt, dt2 = R(0.5) * dt;
     enum sph_status st;
 
-    /* the half step, as the predictor-corrector's */
-    if ((st = stage_predict(run, err)))
+    /* the half step, as the predictor-corrector's, then the floating
+     * bodies' */
+    if ((st = stage_predict(run, err)) || (st = bodies_stage(run, dt2, err)))
         return st;
 
     /* the whole step from the rates at the half step */
@@ -84,6 +86,8 @@ enum sph_status symplectic_step(struct sph_run *run, struct sph_err *err)
     }
     boundary_stage(run, &correct, dt, dt2);
     objects_move(run); /* with this step's dt, as the legacy */
+    if ((st = bodies_stage(run, dt2, err)))
+        return st;
     if (vdt) {
         run->ddt_c = timestep_finish(run, &tmax);
         run->dt = r_min(run->ddt_p, run->ddt_c);

@@ -1,6 +1,7 @@
 /* Floating bodies (SOLVER_SPEC.md §9.4): rigid bodies of boundary
  * particles moved by the forces the force sweep puts on their particles
- * (riemann_sweep.c; forces, not accelerations), gravity and contact.
+ * (forces, not accelerations: riemann_sweep.c with repulsive boundaries,
+ * interaction.c with dynamic ones), gravity and contact.
  * Unlike the prescribed objects (objects.h), a body moves at every stage
  * of a step, by half the step each time (two explicit half steps per
  * predictor-corrector or symplectic step, as the legacy), from the forces
@@ -26,6 +27,13 @@ void bodies_free(struct sph_run *run);
  * walls of their particles (repulsive boundaries); SPH_EFAIL when a body's
  * centre leaves the domain. */
 enum sph_status bodies_move(struct sph_run *run, sph_real dt2, struct sph_err *err);
+
+/* A stage's half step of the bodies: bodies_move, except in a run's first
+ * step (the legacy's bodies start moving in the second) */
+static inline enum sph_status bodies_stage(struct sph_run *run, sph_real dt2, struct sph_err *err)
+{
+    return run->itime > 0 ? bodies_move(run, dt2, err) : SPH_OK;
+}
 
 /* Floating_Bodies.RESTART's contents: the bodies' current state (b
  * borrows run's arrays: free only b->bodies) */

@@ -18,6 +18,8 @@
  *                  build's strips then put those pairs in a batch of their
  *                  own, and search them for fewer inputs:
  *   FORCE_WALL_INPUT(in) (with it) 1 for the inputs (IN_*) its pairs read
+ *   FORCE_BOUNDARY_PAIRS(run) an expression: where true, the pairs of two
+ *                  boundary particles too (sweep.h: SWEEP_BOUNDARY_PAIRS)
  *   FORCE_BEFORE(run), FORCE_AFTER(run): the includer's passes before and
  *                  after the pairs, each thread on its part, in the sweep's
  *                  region (sweep.h: SWEEP_BEFORE, SWEEP_AFTER); the views'
@@ -605,7 +607,13 @@ static void FORCE_FN(before)(struct sph_run *run)
 #define SWEEP_SEARCH_RANGE2(run, b, k2, j0, j1, j2, j3, i, xi, zi)                                \
     FORCE_FN(search)(run, k2, j0, j1, j2, j3, i, xi, zi, b)
 #endif
+#ifdef FORCE_BOUNDARY_PAIRS
+#define SWEEP_BOUNDARY_PAIRS(run) FORCE_BOUNDARY_PAIRS(run)
+#endif
 #include "../sweep.h"
+#ifdef SWEEP_BOUNDARY_PAIRS
+#undef SWEEP_BOUNDARY_PAIRS
+#endif
 #undef SWEEP_BEFORE
 #ifdef SWEEP_AFTER
 #undef SWEEP_AFTER
