@@ -22,6 +22,7 @@
 
 #include "../boundary/monaghan_body.h"
 #include "../kernel/kernel.h"
+#include "../pair_batch.h"
 #include "../parallel.h"
 #include "../shares.h"
 #include "riemann_hllc.h"
@@ -56,13 +57,15 @@
 enum { RIEMANN_TERM_LIST(RIEMANN_TERM_ENUM) RT_COUNT };
 #undef RIEMANN_TERM_ENUM
 
-/* The default build defers the pairs: the sweep appends them to its
- * thread's batch (every kind, in the order found), and the batch runs
- * when full or where the sweep's phase ends (sweep.h: SWEEP_FLUSH): the
- * fluid pairs' terms in one vectorised pass over them, then every pair's
- * terms added in the order found (the wall and contact pairs computed
- * there), so each sum takes the terms in the order of the pair-by-pair
- * sweep. 64 pairs: their terms fill 17 KB. */
+/* The sweep finds the pairs in batches (sweep.h, pair_batch.h: in the
+ * default build in its strips, with the vectorised search), and runs
+ * each batch pair by pair in the order found (riemann_found). The
+ * legacy-exact build adds each pair's terms there; the default build
+ * appends the pairs to a batch of its own, which runs when full and at
+ * the end of each batch found: the fluid pairs' terms in one vectorised
+ * pass over them, then every pair's terms added in the order found (the
+ * wall and contact pairs computed there), so each sum takes the terms in
+ * the order of a pair-by-pair sweep. 64 pairs: their terms fill 17 KB. */
 #define RIEMANN_BATCH_CAP 64
 struct riemann_batch {
     int n, nf;
@@ -85,13 +88,15 @@ struct riemann_batch {
 };
 
 #if SPH_LEGACY_EXACT
-#define RIEMANN_BATCH_INIT(c) ((void)0)
+#define RIEMANN_BATCH_INIT(c) ((c)->found.n = (c)->found.given_dr = (c)->found.walls = 0)
 #else
-#define RIEMANN_BATCH_INIT(c) ((c)->b.n = (c)->b.nf = 0)
+#define RIEMANN_BATCH_INIT(c)                                                                     \
+    ((c)->found.n = (c)->found.given_dr = (c)->found.walls = 0, (c)->b.n = (c)->b.nf = 0)
 #endif
 struct riemann_ctx {
     sph_real visc_dt;
     int failed, fail_i, fail_j; /* a pair the Riemann solver found no state for */
+    struct pair_batch found;    /* the sweep's */
 #if !SPH_LEGACY_EXACT
     struct riemann_batch b;
 #endif
@@ -548,8 +553,28 @@ static void riemann_after(struct sph_run *run)
     }
 }
 
+/* a batch the sweep found, pair by pair in the order found (the
+ * separations from the positions, or, across the x-periodic seam, as the
+ * search gives them); the default build's own batch run at its end */
+static void riemann_found(struct sph_run *run, struct riemann_ctx *ctx, struct pair_batch *f)
+{
+    const sph_pos *x = run->p.x, *z = run->p.z;
+    for (int q = 0; q < f->n; q++) {
+        const int i = f->i[q], j = f->j[q];
+        const sph_pos drx = f->given_dr ? f->drx[q] : x[i] - x[j];
+        const sph_pos drz = f->given_dr ? f->drz[q] : z[i] - z[j];
+        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+        riemann_pair(run, ctx, i, j, drx, drz, rr2);
+    }
+    f->n = 0;
+#if !SPH_LEGACY_EXACT
+    riemann_flush(run, ctx);
+#endif
+}
+
 #define SWEEP_NAME riemann_sweep
-#define SWEEP_PAIR(run, ctx, i, j, drx, drz, rr2) riemann_pair(run, ctx, i, j, drx, drz, rr2)
+#define SWEEP_BATCH riemann_found
+#define SWEEP_BATCH_OF(ctx) (&(ctx)->found)
 #define SWEEP_CTX_TYPE struct riemann_ctx
 #define SWEEP_CTX_INIT(run, c)                                                                    \
     ((c)->visc_dt = R(0.0), (c)->failed = (c)->fail_i = (c)->fail_j = 0, RIEMANN_BATCH_INIT(c))
@@ -562,9 +587,6 @@ static void riemann_after(struct sph_run *run)
 #define SWEEP_BEFORE(run) riemann_before(run)
 #define SWEEP_AFTER(run) riemann_after(run)
 #define SWEEP_BOUNDARY_PAIRS(run) ((run)->bodies.n > 0)
-#if !SPH_LEGACY_EXACT
-#define SWEEP_FLUSH(run, ctx) riemann_flush(run, ctx)
-#endif
 #include "../sweep.h"
 
 enum sph_status riemann_forces(struct sph_run *run, struct sph_err *err)
