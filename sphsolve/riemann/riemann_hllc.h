@@ -109,7 +109,12 @@ SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, const int eos, s
         return r_sqrt(((p - p_star) / ((rho / rho_s) - R(1.))) / (k->gamma * p));
     }
     const sph_real d = rho - rho_star;
+#if SPH_LEGACY_EXACT
     const sph_real q = r_sqrt((rho_star / rho) * (p_star - p) / d) / c;
+#else
+    /* the same quantity with one division */
+    const sph_real q = r_sqrt((rho_star * (p_star - p)) / (rho * d * (c * c)));
+#endif
     return shock & (d > R(0.0)) ? q : R(1.0);
 }
 
@@ -122,8 +127,16 @@ SPH_PAIR_FN void riemann_star_side(sph_real s, sph_real s_star, sph_real rho, sp
     o->rho = q;
     const sph_real rho_u = s_star * q, rho_w = w * q;
     o->e = q * ((e / rho) + (s_star - u) * (s_star + p / (rho * (s - u))));
+#if SPH_LEGACY_EXACT
     o->u = rho_u / o->rho;
     o->w = rho_w / o->rho;
+#else
+    /* (s_star q)/q and (w q)/q: the default build takes them exactly */
+    (void)rho_u;
+    (void)rho_w;
+    o->u = s_star;
+    o->w = w;
+#endif
 }
 
 /* the star region's estimate from the two sides' states in the pair's

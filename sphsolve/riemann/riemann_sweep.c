@@ -144,10 +144,18 @@ SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, 
     riemann_limiter(beta, dr_i, dr_j, -drho, &lr_i, &lr_j);
     l->rho = p->rho[i] + lr_i;
     r->rho = p->rho[j] - lr_j;
+#if SPH_LEGACY_EXACT
     l->u = p->u[i] + lu_i / l->rho;
     l->w = p->w[i] + lw_i / l->rho;
     r->u = p->u[j] - lu_j / r->rho;
     r->w = p->w[j] - lw_j / r->rho;
+#else
+    const sph_real inv_l = R(1.0) / l->rho, inv_r = R(1.0) / r->rho;
+    l->u = p->u[i] + lu_i * inv_l;
+    l->w = p->w[i] + lw_i * inv_l;
+    r->u = p->u[j] - lu_j * inv_r;
+    r->w = p->w[j] - lw_j * inv_r;
+#endif
     l->e = p->etot[i] + le_i;
     r->e = p->etot[j] - le_j;
 }
@@ -368,7 +376,7 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
  * the fast cube root: vectorised), each pair the cube root took out of
  * its range again with pow */
 #define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, TVD)                                                   \
-    RIEMANN_SIMD_##FAST for (int q = 0; q < b->nf; q++)                                           \
+    RIEMANN_SIMD_##FAST for (int q = 0; q < nf8; q++)                                             \
     {                                                                                             \
         sph_real w_, fx_, fz_;                                                                    \
         KFN(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);                              \
@@ -378,12 +386,29 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
                                 b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
                                 RIEMANN_BATCH_CAP);                                               \
     }
+/* the fluid pairs padded to whole vectors with copies of the last (their
+ * terms are never added): the vectorised loop has no remainder; returns
+ * the padded count */
+static inline int riemann_pad(struct riemann_batch *b)
+{
+    const int n8 = (b->nf + 7) & ~7;
+    for (int q = b->nf; q < n8; q++) {
+        b->fi[q] = b->fi[b->nf - 1];
+        b->fj[q] = b->fj[b->nf - 1];
+        b->fdrx[q] = b->fdrx[b->nf - 1];
+        b->fdrz[q] = b->fdrz[b->nf - 1];
+        b->frr2[q] = b->frr2[b->nf - 1];
+    }
+    return n8;
+}
+
 #define RIEMANN_SIMD_1 _Pragma("omp simd")
 #define RIEMANN_SIMD_0
 #define RIEMANN_DEFINE_TERMS(KNAME, kname)                                                        \
     static void riemann_terms_##kname(const struct sph_run *run, struct riemann_batch *b)         \
     {                                                                                             \
         const struct sph_params *k = &run->par;                                                   \
+        const int nf8 = riemann_pad(b);                                                           \
         if (SPH_OPT(run, eos) == EOS_TAIT) {                                                      \
             if (k->tvd)                                                                           \
                 RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 1)                                \
@@ -425,11 +450,15 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
 #undef RIEMANN_KERNEL_CALL
     }
     int cur = -1;
-#define RIEMANN_HELD(field) sph_real h_##field = R(0.0);
+    sph_real vdt = ctx->visc_dt;
+    /* the sums' arrays in locals (the stores of sums cannot change them) */
+#define RIEMANN_HELD(field)                                                                       \
+    sph_real h_##field = R(0.0);                                                                  \
+    sph_real *const s_##field = p->field;
     RIEMANN_SUM_LIST(RIEMANN_HELD)
 #undef RIEMANN_HELD
-#define RIEMANN_LOAD(field) h_##field = p->field[cur];
-#define RIEMANN_STORE(field) p->field[cur] = h_##field;
+#define RIEMANN_LOAD(field) h_##field = s_##field[cur];
+#define RIEMANN_STORE(field) s_##field[cur] = h_##field;
     for (int q = 0; q < b->n; q++) {
         const int f = b->fluid[q], i = b->i[q], j = b->j[q];
         if (f < 0) {
@@ -437,12 +466,11 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
                 RIEMANN_SUM_LIST(RIEMANN_STORE)
                 cur = -1;
             }
-            ctx->visc_dt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]),
-                                 ctx->visc_dt);
+            vdt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]), vdt);
             riemann_boundary_pair(run, i, j, b->drx[q], b->drz[q]);
             continue;
         }
-        ctx->visc_dt = r_max(b->vdt[f], ctx->visc_dt);
+        vdt = r_max(b->vdt[f], vdt);
         if (b->status[f] & RIEMANN_NO_STATE) {
             riemann_note_failure(ctx, i, j);
             continue;
@@ -456,7 +484,7 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
         }
 #define RIEMANN_ADD(NAME, field)                                                                  \
     h_##field = h_##field + b->ti[RT_##NAME][f];                                                  \
-    p->field[j] = p->field[j] + b->tj[RT_##NAME][f];
+    s_##field[j] = s_##field[j] + b->tj[RT_##NAME][f];
         RIEMANN_FOLDED_LIST(RIEMANN_ADD)
 #undef RIEMANN_ADD
     }
@@ -465,6 +493,7 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
     }
 #undef RIEMANN_LOAD
 #undef RIEMANN_STORE
+    ctx->visc_dt = vdt;
     b->n = b->nf = 0;
 }
 
