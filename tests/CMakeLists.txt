@@ -370,6 +370,16 @@ sph_test(threads_kgc LABEL agreement
 # ASan on the paths of the hydrostatic tank; the seam's and KGC's code runs
 # there in periodic_channel, test_neighbours and test_kernel_correction
 set_tests_properties(standing_wave threads_periodic threads_kgc PROPERTIES LABELS "agreement;long")
+# a floating box in still water: it floats at the draught Archimedes gives
+# (within 2 % of its height), and turned by 5 degrees it rights itself;
+# 3 s each (20 s on two threads): long, which the sanitizer pass leaves out
+# (the bodies' code runs there in Case6's and Case8's tests)
+foreach(mode archimedes tilt)
+  sph_test(float_${mode} LABEL agreement
+           COMMAND bash ${SCRIPTS}/floating.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/float_box.yaml ${mode})
+  set_tests_properties(float_${mode} PROPERTIES LABELS "agreement;long" PROCESSORS 2)
+endforeach()
 # the sliding wedge (Case4) follows its motion table
 sph_test(wedge_Case4 LABEL agreement
          COMMAND bash ${SCRIPTS}/wedge.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
