@@ -178,6 +178,9 @@ void interaction_forces(struct sph_run *run)
 int interaction_record_width(const struct sph_run *run)
 {
 #if SPH_PAIR_RECORDS
+    /* the Riemann sweep's records: its 15 sums (riemann_sweep.c) */
+    if (SPH_OPT(run, riemann) != RIEMANN_NONE)
+        return 16;
     return pair_record_width(pair_term_groups(SPH_OPT(run, viscosity)));
 #else
     (void)run;

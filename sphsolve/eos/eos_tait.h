@@ -22,13 +22,21 @@ static inline sph_real powi_legacy(sph_real x, int n)
     return n < 0 ? R(1.0) / y : y;
 }
 
+/* with the exponent n given (a constant where the caller wants the
+ * powering unrolled) */
+static inline void eos_tait_n(const struct sph_params *k, const int n, sph_real rho, sph_real *p,
+                              sph_real *cs)
+{
+    sph_real r = rho / k->rho0;
+    *p = k->B * (powi_legacy(r, n) - R(1.0));
+    *cs = k->cs0 * (r * r * r);
+}
+
 static inline void eos_tait(const struct sph_params *k, sph_real rho, sph_real te, sph_real *p,
                             sph_real *cs)
 {
     (void)te;
-    sph_real r = rho / k->rho0;
-    *p = k->B * (powi_legacy(r, k->i_gamma) - R(1.0));
-    *cs = k->cs0 * (r * r * r);
+    eos_tait_n(k, k->i_gamma, rho, p, cs);
 }
 
 #endif

@@ -14,8 +14,8 @@
  * selects, not branches (both sides of a choice computed, one kept: the
  * kept value's bits are the same), so that the sweep's batches run the
  * solver vectorised over their pairs (riemann_sweep.c); the functions
- * named _x take the equation of state as an argument, which the batches
- * pass as a constant. */
+ * named _x take the options as a struct riemann_flavour, which the
+ * batches pass as constants. */
 #ifndef SPH_RIEMANN_HLLC_H
 #define SPH_RIEMANN_HLLC_H
 
@@ -33,6 +33,22 @@ struct riemann_side {
 struct riemann_star {
     sph_real rho, u, w, p, e, u0, w0;
 };
+
+/* The options of the solver: the equation of state, fast (riemann_cbrt)
+ * and the Tait exponent gamma (the run's, or the same as a constant) */
+struct riemann_flavour {
+    int eos, fast, gamma;
+};
+
+/* p and c of a state */
+SPH_PAIR_FN void riemann_eos(const struct sph_params *k, const struct riemann_flavour f,
+                             sph_real rho, sph_real te, sph_real *p, sph_real *c)
+{
+    if (f.eos == EOS_TAIT)
+        eos_tait_n(k, f.gamma, rho, p, c);
+    else
+        eos_eval_of(k, f.eos, rho, te, p, c);
+}
 
 /* The beta-minmod limiter of one field (Toro 2001, p. 208): di, dj the
  * two sides' extrapolations to the midpoint, dphi = phi_j - phi_i. Both
@@ -96,13 +112,13 @@ SPH_PAIR_FN void riemann_acoustic(sph_real rho_l, sph_real u_l, sph_real p_l, sp
 
 /* q of a side's wave speed S = u -+ c q: 1 for a rarefaction, above 1
  * for a shock (the star pressure above the side's) */
-SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, const int eos, sph_real rho,
+SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, const struct riemann_flavour f, sph_real rho,
                                      sph_real p, sph_real c, sph_real p_star, sph_real rho_star)
 {
     const struct sph_params *k = &run->par;
     /* not p_star < p, and p_star > p: false for a NaN */
     const int shock = p_star > p;
-    if (eos == EOS_IDEAL_GAS) {
+    if (f.eos == EOS_IDEAL_GAS) {
         if (!shock)
             return R(1.0);
         const sph_real rho_s = rho * r_pow(p_star / p, R(1.0) / k->gamma);
@@ -149,8 +165,7 @@ struct riemann_estimate {
     int slow;
 };
 
-/* the equation of state eos, fast: riemann_cbrt's */
-SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const int eos, const int fast,
+SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const struct riemann_flavour f,
                                     sph_real rho_l, sph_real u_l, sph_real w_l, sph_real e_l,
                                     sph_real rho_r, sph_real u_r, sph_real w_r, sph_real e_r,
                                     struct riemann_estimate *x)
@@ -158,16 +173,16 @@ SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const int eos, co
     const struct sph_params *k = &run->par;
     x->rho_star = R(0.0);
     x->slow = 0;
-    if (eos != EOS_IDEAL_GAS) {
-        eos_eval_of(&run->par, eos, rho_l, e_l, &x->p_l, &x->c_l);
-        eos_eval_of(&run->par, eos, rho_r, e_r, &x->p_r, &x->c_r);
-        if (eos == EOS_TAIT) {
+    if (f.eos != EOS_IDEAL_GAS) {
+        riemann_eos(k, f, rho_l, e_l, &x->p_l, &x->c_l);
+        riemann_eos(k, f, rho_r, e_r, &x->p_r, &x->c_r);
+        if (f.eos == EOS_TAIT) {
             x->u_star = R(0.5) * (u_l + u_r) + (x->c_l - x->c_r) / (k->gamma - R(1.));
             const sph_real c_star =
                 R(0.5) * (x->c_l + x->c_r) + R(0.25) * (k->gamma - R(1.)) * (u_l - u_r);
-            const sph_real ratio = riemann_cbrt(c_star / k->cs0, fast, &x->slow);
+            const sph_real ratio = riemann_cbrt(c_star / k->cs0, f.fast, &x->slow);
             x->rho_star = ratio * k->rho0;
-            x->p_star = k->B * (powi_legacy(ratio, k->i_gamma) - R(1.));
+            x->p_star = k->B * (powi_legacy(ratio, f.gamma) - R(1.));
         } else {
             riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
                              &x->p_star);
@@ -176,8 +191,8 @@ SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const int eos, co
     } else {
         const sph_real te_l = e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l);
         const sph_real te_r = e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r);
-        eos_eval_of(&run->par, eos, rho_l, te_l, &x->p_l, &x->c_l);
-        eos_eval_of(&run->par, eos, rho_r, te_r, &x->p_r, &x->c_r);
+        riemann_eos(k, f, rho_l, te_l, &x->p_l, &x->c_l);
+        riemann_eos(k, f, rho_r, te_r, &x->p_r, &x->c_r);
         riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
                          &x->p_star);
     }
@@ -188,19 +203,20 @@ SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph
                                   sph_real w_l, sph_real e_l, sph_real rho_r, sph_real u_r,
                                   sph_real w_r, sph_real e_r, struct riemann_estimate *x)
 {
-    riemann_estimate_x(run, SPH_OPT(run, eos), 0, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, x);
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma};
+    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, x);
 }
 
 /* what riemann_hllc_x returns: bits */
 enum { RIEMANN_NO_STATE = 1, RIEMANN_SLOW = 2 };
 
 /* The interface state of the pair: l and r the two sides' states (already
- * reconstructed), (cos_t, sin_t) the unit vector from i to j, eos and fast
- * as riemann_estimate_x. Returns 0; RIEMANN_NO_STATE where no region of
+ * reconstructed), (cos_t, sin_t) the unit vector from i to j, f the
+ * options. Returns 0; RIEMANN_NO_STATE where no region of
  * the fan holds the sampling speed (a NaN state: the legacy stops there);
  * RIEMANN_SLOW where the fast cube root was out of its range (the result
  * is then to be computed again with fast = 0). */
-SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const int eos, const int fast,
+SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const struct riemann_flavour f,
                                sph_real cos_t, sph_real sin_t, const struct riemann_side *l,
                                const struct riemann_side *r, struct riemann_star *out)
 {
@@ -210,12 +226,12 @@ SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const int eos, const i
     const sph_real u0 = R(0.5) * (l->u + r->u), w0 = R(0.5) * (l->w + r->w);
     const sph_real u0_n = u0 * cos_t + w0 * sin_t;
     struct riemann_estimate x;
-    riemann_estimate_x(run, eos, fast, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
+    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
     const sph_real p_l = x.p_l, c_l = x.c_l, p_r = x.p_r, c_r = x.c_r;
     const sph_real u_star = x.u_star, p_star = x.p_star, rho_star = x.rho_star;
 
-    const sph_real s_l = u_l - c_l * riemann_shock_q(run, eos, rho_l, p_l, c_l, p_star, rho_star);
-    const sph_real s_r = u_r + c_r * riemann_shock_q(run, eos, rho_r, p_r, c_r, p_star, rho_star);
+    const sph_real s_l = u_l - c_l * riemann_shock_q(run, f, rho_l, p_l, c_l, p_star, rho_star);
+    const sph_real s_r = u_r + c_r * riemann_shock_q(run, f, rho_r, p_r, c_r, p_star, rho_star);
     const sph_real s_star = u_star, xt = u0_n;
     /* the fan's four regions, the first that holds xt: the value of the
      * last region overridden by the earlier ones' (one select each, so
@@ -242,7 +258,7 @@ SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const int eos, const i
     out->w0 = w0;
     const sph_real te = out->e / out->rho - R(0.5) * (out->u * out->u + out->w * out->w);
     sph_real c_a;
-    eos_eval_of(&run->par, eos, out->rho, te, &out->p, &c_a);
+    riemann_eos(&run->par, f, out->rho, te, &out->p, &c_a);
     return ((in_l | in_sl | in_sr | in_r) ? 0 : RIEMANN_NO_STATE) | (x.slow ? RIEMANN_SLOW : 0);
 }
 
@@ -252,7 +268,8 @@ SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real
                              const struct riemann_side *l, const struct riemann_side *r,
                              struct riemann_star *out)
 {
-    return riemann_hllc_x(run, SPH_OPT(run, eos), 0, cos_t, sin_t, l, r, out) ? -1 : 0;
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma};
+    return riemann_hllc_x(run, f, cos_t, sin_t, l, r, out) ? -1 : 0;
 }
 
 #endif

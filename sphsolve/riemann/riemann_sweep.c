@@ -22,6 +22,7 @@
 
 #include "../boundary/monaghan_body.h"
 #include "../kernel/kernel.h"
+#include "../pair/pair_records.h"
 #include "../pair_batch.h"
 #include "../parallel.h"
 #include "../shares.h"
@@ -53,6 +54,25 @@
 #define RIEMANN_SUM_LIST(X)                                                                       \
     X(ax) X(az) X(g_rho_x) X(g_rho_z) X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z)  \
         X(ar) X(avol) X(ate) X(ux) X(wx)
+/* The default build on AVX-512 adds the terms into records: each
+ * particle's sums as 16 consecutive lanes (sph_cells.acc) in the order of
+ * RIEMANN_SUM_LIST (the last lane unused), each pair's terms transposed
+ * from the batch's rows, eight pairs at a time in registers, and added
+ * with two vector additions per particle (the same additions as one sum
+ * at a time: the result does not change); the records are turned back
+ * into the particle arrays after the sweep. Elsewhere the sums are the
+ * arrays themselves. RIEMANN_SUM(run, field, k) is particle k's sum. */
+#if SPH_PAIR_RECORDS
+#define RIEMANN_RECORDS 1
+#define RIEMANN_LANE_ENUM(field) RL_##field,
+enum { RIEMANN_SUM_LIST(RIEMANN_LANE_ENUM) RL_COUNT };
+#undef RIEMANN_LANE_ENUM
+_Static_assert(RL_COUNT <= 16, "a particle's sums fit its record");
+#define RIEMANN_SUM(run, field, k) ((run)->cells.acc[(size_t)(k) * 16 + RL_##field])
+#else
+#define RIEMANN_RECORDS 0
+#define RIEMANN_SUM(run, field, k) ((run)->p.field[k])
+#endif
 #define RIEMANN_TERM_ENUM(NAME, field) RT_##NAME,
 enum { RIEMANN_TERM_LIST(RIEMANN_TERM_ENUM) RT_COUNT };
 #undef RIEMANN_TERM_ENUM
@@ -162,9 +182,9 @@ SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, 
 
 /* The terms of the fluid pair (i, j) (W and grad W given) into ti[t *
  * stride] and tj[t * stride]; returns riemann_hllc_x's status (where it
- * found no state the terms are not to be added). eos, fast, tvd: the
+ * found no state the terms are not to be added). f and tvd: the
  * options, constants in the batches' instantiations. */
-SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const int eos, const int fast,
+SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const struct riemann_flavour f,
                                     const int tvd, int i, int j, sph_pos drx, sph_pos drz,
                                     sph_real rr2, sph_real wab, sph_real frx, sph_real frz,
                                     sph_real *ti, sph_real *tj, int stride)
@@ -181,7 +201,7 @@ SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const int eos, co
     struct riemann_side l, r;
     riemann_sides(run, tvd, i, j, drx, drz, drho, drhou, drhow, de, &l, &r);
     struct riemann_star a;
-    const int status = riemann_hllc_x(run, eos, fast, cos_t, sin_t, &l, &r, &a);
+    const int status = riemann_hllc_x(run, f, cos_t, sin_t, &l, &r, &a);
 #define RT_I(NAME) ti[RT_##NAME * stride]
 #define RT_J(NAME) tj[RT_##NAME * stride]
     const sph_real fx1 = a.rho * a.u * (a.u - a.u0) + a.p, fx2 = a.rho * a.w * (a.u - a.u0);
@@ -278,11 +298,11 @@ static inline void riemann_wall_pair(struct sph_run *run, int f, int b, sph_pos 
                                    s->d_prev[kb], s->d_next[kb], p->z[b],  p->u[b], p->w[b]};
         monaghan_force(&run->par, &w, drx, drz, dux, duz, p->cs[f], p->z[f], &fx, &fz);
     }
-    p->ax[f] = p->ax[f] + fx * p->rho[f];
-    p->az[f] = p->az[f] + fz * p->rho[f];
+    RIEMANN_SUM(run, ax, f) = RIEMANN_SUM(run, ax, f) + fx * p->rho[f];
+    RIEMANN_SUM(run, az, f) = RIEMANN_SUM(run, az, f) + fz * p->rho[f];
     if (bodies && run->bodies.of[p->id[b]] >= 0) {
-        p->ax[b] = p->ax[b] - fx * p->vrho[f];
-        p->az[b] = p->az[b] - fz * p->vrho[f];
+        RIEMANN_SUM(run, ax, b) = RIEMANN_SUM(run, ax, b) - fx * p->vrho[f];
+        RIEMANN_SUM(run, az, b) = RIEMANN_SUM(run, az, b) - fz * p->vrho[f];
     }
 }
 
@@ -299,21 +319,21 @@ static inline void riemann_contact_pair(struct sph_run *run, int i, int j, sph_p
         if (bj >= 0) {
             if (bs->n > 1 && bi != bj) {
                 monaghan_body_force(run, i, j, drx, drz, dux, duz, &fx, &fz);
-                p->ax[i] = p->ax[i] + fx * p->m[j];
-                p->az[i] = p->az[i] + fz * p->m[j];
+                RIEMANN_SUM(run, ax, i) = RIEMANN_SUM(run, ax, i) + fx * p->m[j];
+                RIEMANN_SUM(run, az, i) = RIEMANN_SUM(run, az, i) + fz * p->m[j];
                 /* the legacy's reaction, with j's mass on both sides */
-                p->ax[j] = p->ax[j] - fx * p->m[j];
-                p->az[j] = p->az[j] - fz * p->m[j];
+                RIEMANN_SUM(run, ax, j) = RIEMANN_SUM(run, ax, j) - fx * p->m[j];
+                RIEMANN_SUM(run, az, j) = RIEMANN_SUM(run, az, j) - fz * p->m[j];
             }
         } else {
             monaghan_body_force(run, i, j, drx, drz, dux, duz, &fx, &fz);
-            p->ax[i] = p->ax[i] + fx * p->m[j];
-            p->az[i] = p->az[i] + fz * p->m[j];
+            RIEMANN_SUM(run, ax, i) = RIEMANN_SUM(run, ax, i) + fx * p->m[j];
+            RIEMANN_SUM(run, az, i) = RIEMANN_SUM(run, az, i) + fz * p->m[j];
         }
     } else if (bj >= 0) {
         monaghan_body_force(run, j, i, -drx, -drz, -dux, -duz, &fx, &fz);
-        p->ax[j] = p->ax[j] + fx * p->m[i];
-        p->az[j] = p->az[j] + fz * p->m[i];
+        RIEMANN_SUM(run, ax, j) = RIEMANN_SUM(run, ax, j) + fx * p->m[i];
+        RIEMANN_SUM(run, az, j) = RIEMANN_SUM(run, az, j) + fz * p->m[i];
     }
 }
 
@@ -359,8 +379,8 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
     }
     sph_real wab, frx, frz, ti[RT_COUNT], tj[RT_COUNT];
     kernel_eval(k, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
-    if (riemann_fluid_terms(run, SPH_OPT(run, eos), 0, k->tvd, i, j, drx, drz, rr2, wab, frx, frz,
-                            ti, tj, 1)) {
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, k->i_gamma};
+    if (riemann_fluid_terms(run, f, k->tvd, i, j, drx, drz, rr2, wab, frx, frz, ti, tj, 1)) {
         riemann_note_failure(ctx, i, j);
         return;
     }
@@ -373,16 +393,17 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
 #else
 /* The fluid pairs' terms of batch b: one loop per kernel, with the
  * equation of state and the reconstruction constants (the Tait equation,
- * the fast cube root: vectorised), each pair the cube root took out of
- * its range again with pow */
-#define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, TVD)                                                   \
+ * the fast cube root, and water's exponent 7 unrolled: vectorised), each
+ * pair the cube root took out of its range again with pow */
+#define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, GAMMA, TVD)                                            \
     RIEMANN_SIMD_##FAST for (int q = 0; q < nf8; q++)                                             \
     {                                                                                             \
         sph_real w_, fx_, fz_;                                                                    \
         KFN(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);                              \
         b->vdt[q] = riemann_visc_dt(run, b->fi[q], b->fj[q], b->fdrx[q], b->fdrz[q], b->frr2[q]); \
         b->status[q] =                                                                            \
-            riemann_fluid_terms(run, EOS, FAST, TVD, b->fi[q], b->fj[q], b->fdrx[q], b->fdrz[q],  \
+            riemann_fluid_terms(run, (struct riemann_flavour){EOS, FAST, GAMMA}, TVD, b->fi[q],   \
+                                b->fj[q], b->fdrx[q], b->fdrz[q],                                 \
                                 b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
                                 RIEMANN_BATCH_CAP);                                               \
     }
@@ -409,20 +430,23 @@ static inline int riemann_pad(struct riemann_batch *b)
     {                                                                                             \
         const struct sph_params *k = &run->par;                                                   \
         const int nf8 = riemann_pad(b);                                                           \
-        if (SPH_OPT(run, eos) == EOS_TAIT) {                                                      \
+        if (SPH_OPT(run, eos) == EOS_TAIT && k->i_gamma == 7) {                                   \
             if (k->tvd)                                                                           \
-                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 1)                                \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 1)                             \
             else                                                                                  \
-                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 0)                                \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 0)                             \
+        } else if (SPH_OPT(run, eos) == EOS_TAIT) {                                               \
+            RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, k->i_gamma, k->tvd)                   \
         } else {                                                                                  \
-            RIEMANN_TERMS_LOOP(kernel_##kname, SPH_OPT(run, eos), 0, k->tvd)                      \
+            RIEMANN_TERMS_LOOP(kernel_##kname, SPH_OPT(run, eos), 0, k->i_gamma, k->tvd)          \
         }                                                                                         \
         for (int q = 0; q < b->nf; q++)                                                           \
             if (b->status[q] & RIEMANN_SLOW) {                                                    \
                 sph_real w_, fx_, fz_;                                                            \
                 kernel_##kname(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);           \
                 b->status[q] = riemann_fluid_terms(                                               \
-                    run, SPH_OPT(run, eos), 0, k->tvd, b->fi[q], b->fj[q], b->fdrx[q],            \
+                    run, (struct riemann_flavour){SPH_OPT(run, eos), 0, k->i_gamma}, k->tvd,      \
+                    b->fi[q], b->fj[q], b->fdrx[q],                                               \
                     b->fdrz[q], b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
                     RIEMANN_BATCH_CAP);                                                           \
             }                                                                                     \
@@ -432,6 +456,79 @@ SPH_KERNEL_LIST(SPH_OPTION_EACH, RIEMANN_DEFINE_TERMS)
 #undef RIEMANN_TERMS_LOOP
 #undef RIEMANN_SIMD_1
 #undef RIEMANN_SIMD_0
+
+#if RIEMANN_RECORDS
+/* the fluid pairs fb .. fb + 7's terms as records: lanes 0-7 in lo, 8-15
+ * in hi (lane 15 zero), for i (ti) or j (tj) */
+static inline __attribute__((always_inline)) void
+riemann_block(const sph_real (*t)[RIEMANN_BATCH_CAP], int fb, __m512d lo[8], __m512d hi[8])
+{
+    for (int a = 0; a < 8; a++) {
+        lo[a] = _mm512_loadu_pd(t[a] + fb);
+        hi[a] = a + 8 < RL_COUNT ? _mm512_loadu_pd(t[a + 8] + fb) : _mm512_setzero_pd();
+    }
+    pair_transpose8(lo);
+    pair_transpose8(hi);
+}
+
+/* The in-order pass into the records: pair after pair, i's record in
+ * registers over its consecutive fluid pairs (stored before any other
+ * pair, which adds to the records itself) */
+static void riemann_apply_records(struct sph_run *run, struct riemann_ctx *ctx)
+{
+    struct riemann_batch *b = &ctx->b;
+    double *acc = run->cells.acc;
+    _Static_assert(RIEMANN_BATCH_CAP % 8 == 0, "the batch holds whole blocks of eight");
+    __m512d ilo[8], ihi[8], jlo[8], jhi[8];
+    int fb = -8, cur = -1;
+    __m512d alo = _mm512_setzero_pd(), ahi = _mm512_setzero_pd();
+    sph_real vdt = ctx->visc_dt;
+    for (int q = 0; q < b->n; q++) {
+        const int f = b->fluid[q], i = b->i[q], j = b->j[q];
+        if (f < 0) {
+            if (cur >= 0) {
+                _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
+                _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
+                cur = -1;
+            }
+            vdt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]), vdt);
+            riemann_boundary_pair(run, i, j, b->drx[q], b->drz[q]);
+            continue;
+        }
+        vdt = r_max(b->vdt[f], vdt);
+        if (b->status[f] & RIEMANN_NO_STATE) {
+            riemann_note_failure(ctx, i, j);
+            continue;
+        }
+        if (f >= fb + 8) {
+            fb = f & ~7;
+            riemann_block(b->ti, fb, ilo, ihi);
+            riemann_block(b->tj, fb, jlo, jhi);
+        }
+        if (i != cur) {
+            if (cur >= 0) {
+                _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
+                _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
+            }
+            cur = i;
+            alo = _mm512_loadu_pd(acc + (size_t)cur * 16);
+            ahi = _mm512_loadu_pd(acc + (size_t)cur * 16 + 8);
+        }
+        const int k = f - fb;
+        alo = _mm512_add_pd(alo, ilo[k]);
+        ahi = _mm512_add_pd(ahi, ihi[k]);
+        double *aj = acc + (size_t)j * 16;
+        _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), jlo[k]));
+        _mm512_storeu_pd(aj + 8, _mm512_add_pd(_mm512_loadu_pd(aj + 8), jhi[k]));
+    }
+    if (cur >= 0) {
+        _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
+        _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
+    }
+    ctx->visc_dt = vdt;
+    b->n = b->nf = 0;
+}
+#endif
 
 /* Runs and empties the batch: the fluid pairs' terms, then every pair in
  * the order found. The sums of i stay in registers over its consecutive
@@ -449,6 +546,11 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
         }
 #undef RIEMANN_KERNEL_CALL
     }
+#if RIEMANN_RECORDS
+    (void)p;
+    riemann_apply_records(run, ctx);
+    return;
+#endif
     int cur = -1;
     sph_real vdt = ctx->visc_dt;
     /* the sums' arrays in locals (the stores of sums cannot change them) */
@@ -571,6 +673,19 @@ static void riemann_after(struct sph_run *run)
     struct sph_particles *p = &run->p;
     const struct sph_params *k = &run->par;
     size_t a, b;
+#if RIEMANN_RECORDS
+    /* the records into the arrays first, each thread its share (zeroing
+     * them for the next sweep) */
+    struct pair_lanes l = {.n = RL_COUNT};
+    int lane = 0;
+#define RIEMANN_LANE_FIELD(f_) l.field[lane++] = p->f_;
+    RIEMANN_SUM_LIST(RIEMANN_LANE_FIELD)
+#undef RIEMANN_LANE_FIELD
+    sph_share(&run->shares, 0, (size_t)k->nb, &a, &b);
+    pair_records_unpack(run->cells.acc, 16, a, b, &l);
+    sph_share(&run->shares, (size_t)k->nb, p->n, &a, &b);
+    pair_records_unpack(run->cells.acc, 16, a, b, &l);
+#endif
     sph_share(&run->shares, (size_t)k->nb, p->n, &a, &b);
     for (size_t i = a; i < b; i++) {
         const sph_real v = p->pvol[i];
