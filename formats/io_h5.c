@@ -661,10 +661,10 @@ enum sph_status io_h5_read_bodies(struct io_h5_reader *r, size_t i, struct io_h5
     if (!ok) {
         free(b);
         return sph_fail(err, SPH_EINPUT,
-                        "%s: expected the floating bodies' datasets (body_centre, "
+                        "%s: /%s: expected the floating bodies' datasets (body_centre, "
                         "body_velocity, body_angular_velocity, body_angle, body_particles) of "
                         "%zu bodies",
-                        gname, n);
+                        r->path, gname, n);
     }
     *bp = b;
     return SPH_OK;

@@ -131,7 +131,7 @@ SPH_PAIR_FN sph_real riemann_shock_q(const struct sph_run *run, const struct rie
     /* the same quantity with one division */
     const sph_real q = r_sqrt((rho_star * (p_star - p)) / (rho * d * (c * c)));
 #endif
-    return shock & (d > R(0.0)) ? q : R(1.0);
+    return (shock & (d > R(0.0))) ? q : R(1.0);
 }
 
 /* HLLC: the state of the star region on the side of speed s (left: l,

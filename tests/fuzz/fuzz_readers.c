@@ -441,6 +441,11 @@ static void fuzz_h5_reader(struct io_h5_reader *r)
         free(out);
         checked(io_h5_read(r, i, &p, NULL, NULL, &err), &err);
         io_part_free(&p);
+        /* the floating bodies, as sph_read_h5 and a resume read them */
+        struct io_h5_body *bodies = NULL;
+        if (!checked(io_h5_read_bodies(r, i, &bodies, &err), &err) && s->nbodies > 0 && !bodies)
+            die("a snapshot's bodies read as none", NULL);
+        free(bodies);
     }
     /* the XDMF index is written from what the reader found */
     struct strbuf sb;

@@ -81,7 +81,7 @@ set(fuzz_wavemakers 4096 "${G}/*/wavemakers" "${G}/*/fort.66")
 set(fuzz_gate 2048 "${G}/*/gate" "${L}/gen/*/gate")
 set(fuzz_obstacle 2048 "${G}/*/obstacle" "${L}/gen/*/obstacle")
 set(fuzz_wedge 1024 "${G}/*/Tsunami_Landslide.txt" "${L}/gen/*/Tsunami_Landslide.txt")
-set(fuzz_bodies 2048 "${G}/*/Floating_Bodies.txt" "${G}/run/Floating_Bodies.RESTART"
+set(fuzz_bodies 2048 "${G}/*/Floating_Bodies.txt" "${G}/body/Floating_Bodies.RESTART"
     "${L}/gen/*/Floating_Bodies.txt" "${L}/runs/*/Floating_Bodies.RESTART")
 set(fuzz_dt 4096 "${G}/run/DT" "${L}/runs/*/DT")
 set(fuzz_energy 4096 "${G}/run/ENERGY" "${L}/runs/*/ENERGY")

@@ -36,6 +36,71 @@ for f in PART_0001 PART_0002 DT ENERGY RESTART PART.h5 RESUME.bin; do
     [ -s "$out/run/$f" ] || die "the run wrote no $f"
 done
 
+# a floating body in a 0.3 m x 0.2 m tank (about 90 particles), two
+# snapshots: PART.h5 with the bodies' datasets, Floating_Bodies.RESTART
+cat > "$out/body.yaml" << 'EOF2'
+options:
+  start: new
+  kernel: wendland
+  integrator: predictor_corrector
+  density_filter: shepard
+  filter_period: 30
+  kernel_correction: none
+  viscosity: artificial
+  viscosity_value: 0.1
+  vorticity: false
+  eos: tait
+  h_swl: 0.1
+  sound_coef: 20.0
+  boundary: dynamic
+  dbc_period: 1
+  h_coefficient: 0.92
+  riemann: none
+  precision: double
+domain:
+  geometry: box
+  lattice: simple_cubic
+  length: 0.3
+  height: 0.2
+  dx: 0.025
+  dz: 0.025
+  slope: 0.0
+  periodic: {x: false, y: false, z: false}
+walls: []
+obstacles: []
+wavemakers: []
+gates: []
+bodies:
+  - type: square
+    width: 0.05
+    height: 0.05
+    specific_weight: 0.5
+    bottom_left: [0.125, 0.08]
+    cog_shift: [0.0, 0.0]
+    velocity: [0.0, 0.0]
+    angle: 0.0
+    omega: 0.0
+    friction: 0.0
+fluid:
+  initial: fill
+  correct_pressure: true
+  regions:
+    - {xmin: 0.025, xmax: 0.275, zmin: 0.025, zmax: 0.1}
+time:
+  end: 0.004
+  output_interval: 0.002
+  output_start: 0.0
+  detailed_output: {interval: 0.0, start: 1.0, end: -1.0}
+  dt: 0.0001
+  variable_dt: true
+  cfl: 0.2
+EOF2
+"$sphgen" -q -o "$out/body" "$out/body.yaml" || die "sphgen body.yaml"
+"$sphsolve" -q --output legacy,hdf5 "$out/body" || die "sphsolve body"
+for f in PART.h5 Floating_Bodies.RESTART; do
+    [ -s "$out/body/$f" ] || die "the body's run wrote no $f"
+done
+
 # three particles (a fixed and a moving boundary, a fluid), two snapshots
 mkdir "$out/h5three" || exit 1
 sed -e '26s/.*/           3/' -e '27s/.*/           2/' -e '28s/.*/           1/' \
@@ -49,5 +114,6 @@ cp "$out/run/DT" "$out/h5three/DT"
 mkdir -p "$out/h5"
 cp "$out/run/PART.h5" "$out/h5/run.h5"
 cp "$out/h5three/PART.h5" "$out/h5/three.h5"
+cp "$out/body/PART.h5" "$out/h5/body.h5"
 echo "seeds in $out: $(find "$out" -type f | wc -l) files"
 exit $fail
