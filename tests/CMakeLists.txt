@@ -432,6 +432,12 @@ foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch na
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})
 endforeach()
+# a floating body whose mass is not positive, and one that leaves the domain
+foreach(e body_mass body_leaves)
+  sph_test(solve_error_${e} LABEL errors
+           COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/float_box.yaml ${e})
+endforeach()
 sph_test(tools_help LABEL errors
          COMMAND bash ${SCRIPTS}/tools_help.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphsolve-legacy> $<TARGET_FILE:sphcompare>

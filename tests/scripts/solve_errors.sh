@@ -34,6 +34,12 @@ gamma64)         set_line INDAT 13 "   64.0000000    "
 kernel4)         set_line INDAT 1 "           4"; regex="/INDAT:1: i_kernel: expected 1 \(Gaussian\), 2 \(quadratic\), 3 \(cubic spline\) or 5 \(Wendland quintic\), got '4'" ;;
 zero_density)    set_line IPART 2000 "  0.45000000E-01  0.15000000E-01  0.00000000E+00  0.00000000E+00  0.00000000E+00  0.19472967E+05  0.45433873E+00"
                  regex="/IPART:2000: rho: expected a density > 0, got '0'" ;;
+body_mass)       # (data/float_box.yaml) the body's mass 0: the run cannot start
+                 set_line Floating_Bodies.txt 4 "   0.00000000    "
+                 want=1; regex="floating body 1 \(.*/Floating_Bodies.txt\), t = 0 s: bigMass: expected a mass > 0, got '0'" ;;
+body_leaves)     # (data/float_box.yaml) the body thrown at 50 m/s: it leaves the tank
+                 set_line Floating_Bodies.txt 11 "   50.0000000       0.00000000       0.00000000    "
+                 want=1; regex="step [0-9]+, t = [0-9.e-]+ s: floating body 1 left the domain: its centre is at \([-0-9.e]+, [-0-9.e]+\) m, outside x in" ;;
 blowup)          # a fixed time step far beyond the stability limit
                  set_line INDAT 29 "           0"; set_line INDAT 30 "   0.05"; set_line INDAT 31 "   1.0"
                  want=1; regex="the run blew up in step [0-9]+ at t = [0-9.e-]+ s: (particle [0-9]+ has rho|the time step)" ;;
@@ -49,7 +55,7 @@ if [ "$name" = blowup ]; then
     saved=$(grep -oE 'PART_[0-9]{4}' "$work/.err" | tail -n 1)
     [ -n "$saved" ] && [ -s "$work/$saved" ] || { echo "FAIL: the last good state was not written"; fail=1; }
     [ -n "$saved" ] && [ "$(wc -l < "$work/$saved")" -eq 5123 ] || { echo "FAIL: $saved is not a complete particle file"; fail=1; }
-else
+elif [ "$name" != body_leaves ]; then # (that run wrote its outputs until the body left)
     ls "$work"/PART_* > /dev/null 2>&1 && { echo "FAIL: a refused run wrote PART files"; fail=1; }
 fi
 [ $fail -eq 0 ] && echo ok
