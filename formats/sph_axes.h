@@ -57,7 +57,7 @@
 #define SPH_RIEMANN_LIST(X, a)                                                                    \
     X(a, NONE, none, 0, "none", YES)                                                              \
     X(a, CONSERVATIVE, conservative, 1, "conservative (Vila)", YES)                               \
-    X(a, NONCONSERVATIVE, nonconservative, 2, "non-conservative (Parshikov)", NO)
+    X(a, NONCONSERVATIVE, nonconservative, 2, "non-conservative (Parshikov)", YES)
 
 #define SPH_LIMITER_LIST(X, a)                                                                    \
     X(a, NONE, none, 0, "none", YES)                                                              \

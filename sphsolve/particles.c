@@ -18,11 +18,12 @@
 #define KGC_FIELDS(X)                                                                             \
     X(kgc_m11) X(kgc_m12) X(kgc_m21) X(kgc_m22) X(kgc_l11) X(kgc_l12) X(kgc_l21) X(kgc_l22)
 #define CONSERVATIVE_FIELDS(X)                                                                    \
-    X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(avol) X(vol_o) X(vrho_o) X(vrhou_o) X(vrhow_o)     \
+    X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(vol_o) X(vrho_o) X(vrhou_o) X(vrhow_o)             \
     X(vte_o)
 #define RIEMANN_FIELDS(X)                                                                         \
     X(g_rho_x) X(g_rho_z) X(g_mu_x) X(g_mu_z) X(g_mw_x) X(g_mw_z) X(g_e_x) X(g_e_z) X(go_rho_x)   \
-    X(go_rho_z) X(go_mu_x) X(go_mu_z) X(go_mw_x) X(go_mw_z) X(go_e_x) X(go_e_z) X(mu) X(mw)
+    X(go_rho_z) X(go_mu_x) X(go_mu_z) X(go_mw_x) X(go_mw_z) X(go_e_x) X(go_e_z) X(mu) X(mw)        \
+    X(orho) X(avol)
 #define OPTIONAL_FIELDS(X)                                                                        \
     SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
     KGC_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)

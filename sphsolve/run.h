@@ -90,7 +90,8 @@ struct sph_particles {
      * its mass V rho (vrho; m stays the loaded mass, for the energies),
      * momentum V rho u, V rho w and total energy V E with E = rho (e +
      * |u|^2/2) (etot: E itself), their start-of-step copies, and the rate
-     * of the volume. Their rates reuse ar, ax, az, ate. */
+     * of the volume (avol: allocated with the Riemann fields, as the
+     * sweep's sums). Their rates reuse ar, ax, az, ate. */
     sph_real *vrho, *vrhou, *vrhow, *vte, *etot, *avol;
     sph_real *vol_o, *vrho_o, *vrhou_o, *vrhow_o, *vte_o;
     /* only with a Riemann formulation: the CSPH gradients (x and z) of the
@@ -98,9 +99,12 @@ struct sph_particles {
      * rho u, rho w, E), summed by each force sweep (g*) and those of the
      * sweep before, which the reconstruction reads (go*); and the
      * momentum per volume rho u, rho w of each fluid particle, formed
-     * before each sweep's pairs (every pair reads it) */
+     * before each sweep's pairs (every pair reads it). The
+     * non-conservative formulation (iRiemannSolver = 2) reconstructs rho,
+     * u, w and the thermal energy instead: its mu, mw, e gradients are
+     * those of u, w and e; it reads 1/rho (orho), formed as mu. */
     sph_real *g_rho_x, *g_rho_z, *g_mu_x, *g_mu_z, *g_mw_x, *g_mw_z, *g_e_x, *g_e_z;
-    sph_real *mu, *mw;
+    sph_real *mu, *mw, *orho;
     sph_real *go_rho_x, *go_rho_z, *go_mu_x, *go_mu_z, *go_mw_x, *go_mw_z, *go_e_x, *go_e_z;
     int *flag; /* 1 inside the domain, 0 removed */
     /* Storage order: the default build keeps particles sorted by cell (for

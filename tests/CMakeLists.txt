@@ -370,6 +370,26 @@ sph_test(threads_kgc LABEL agreement
 # ASan on the paths of the hydrostatic tank; the seam's and KGC's code runs
 # there in periodic_channel, test_neighbours and test_kernel_correction
 set_tests_properties(standing_wave threads_periodic threads_kgc PROPERTIES LABELS "agreement;long")
+# the non-conservative Riemann formulation (iRiemannSolver = 2): the default
+# build within 0.01 dx of the legacy-exact one (measured: 0.0014 dx; the
+# legacy-exact build reproduces a legacy run of Case7 with iRiemannSolver = 2
+# byte for byte, which ../shared/legacy does not hold), and 1 and 2 threads
+# alike
+sph_test(riemann_nc_builds LABEL agreement
+         COMMAND bash ${SCRIPTS}/builds.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve-legacy>
+                 $<TARGET_FILE:sphsolve> $<TARGET_FILE:sphcompare>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_riemann_nc.yaml 0.2
+                 --max-dev 0.01 --p99 0.005 --energy 1e-4)
+sph_test(riemann_nc_threads LABEL agreement
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_riemann_nc.yaml 0.16 1 2)
+set_tests_properties(riemann_nc_threads PROPERTIES PROCESSORS 2)
+# killed three times and resumed: the files of an uninterrupted run (its
+# gradients in the snapshot); long, as the other resume tests of one path
+sph_test(resume_kill_riemann_nc LABEL reliability
+         COMMAND bash ${SCRIPTS}/resume_kill.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 $<TARGET_FILE:sphcompare> ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_riemann_nc.yaml 0.45)
+set_tests_properties(resume_kill_riemann_nc PROPERTIES LABELS "reliability;long")
 # a floating box in still water: it floats at the draught Archimedes gives
 # (within 2 % of its height), and turned by 5 degrees it rights itself;
 # 3 s each (20 s on two threads): long, which the sanitizer pass leaves out

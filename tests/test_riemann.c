@@ -56,7 +56,8 @@ static void symmetric(double U)
         CHECK(x.p_star < x.p_l);
     /* the interface state of the pair (i at the origin, j along +x): at
      * rest, at the star region's pressure side */
-    struct riemann_side l = {(sph_real)rho, (sph_real)U, 0, 0}, r = {(sph_real)rho, (sph_real)-U, 0, 0};
+    struct riemann_side l = {(sph_real)rho, (sph_real)U, 0, 0, 0};
+    struct riemann_side r = {(sph_real)rho, (sph_real)-U, 0, 0, 0};
     struct riemann_star s;
     CHECK(riemann_hllc(&run, 1, 0, &l, &r, &s) == 0);
     CHECK(fabs((double)s.u) < 1e-12 && fabs((double)s.w) < 1e-12);

@@ -23,21 +23,25 @@
 #include "../run.h"
 
 /* a side's state: density, velocity and total energy per volume
- * E = rho (e + |u|^2/2) */
+ * E = rho (e + |u|^2/2) (the conservative formulation), or the thermal
+ * energy e (te: the non-conservative one, which forms E in the pair's
+ * frame) */
 struct riemann_side {
-    sph_real rho, u, w, e;
+    sph_real rho, u, w, e, te;
 };
 
 /* the interface state: density, velocity, pressure, total energy per
- * volume, and u0 = the mean of the two sides' velocities */
+ * volume and thermal energy, and u0 = the mean of the two sides'
+ * velocities */
 struct riemann_star {
-    sph_real rho, u, w, p, e, u0, w0;
+    sph_real rho, u, w, p, e, te, u0, w0;
 };
 
-/* The options of the solver: the equation of state, fast (riemann_cbrt)
- * and the Tait exponent gamma (the run's, or the same as a constant) */
+/* The options of the solver: the equation of state, fast (riemann_cbrt),
+ * the Tait exponent gamma (the run's, or the same as a constant) and the
+ * formulation (conservative: 1, iRiemannSolver = 1; 0: 2) */
 struct riemann_flavour {
-    int eos, fast, gamma;
+    int eos, fast, gamma, conservative;
 };
 
 /* p and c of a state */
@@ -165,17 +169,20 @@ struct riemann_estimate {
     int slow;
 };
 
+/* e_l, e_r: the total energies; te_l, te_r: the thermal energies of the
+ * non-conservative formulation (the conservative forms them from e) */
 SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const struct riemann_flavour f,
                                     sph_real rho_l, sph_real u_l, sph_real w_l, sph_real e_l,
-                                    sph_real rho_r, sph_real u_r, sph_real w_r, sph_real e_r,
-                                    struct riemann_estimate *x)
+                                    sph_real te_l_nc, sph_real rho_r, sph_real u_r, sph_real w_r,
+                                    sph_real e_r, sph_real te_r_nc, struct riemann_estimate *x)
 {
     const struct sph_params *k = &run->par;
     x->rho_star = R(0.0);
     x->slow = 0;
     if (f.eos != EOS_IDEAL_GAS) {
-        riemann_eos(k, f, rho_l, e_l, &x->p_l, &x->c_l);
-        riemann_eos(k, f, rho_r, e_r, &x->p_r, &x->c_r);
+        /* (Tait and Morris read no energy) */
+        riemann_eos(k, f, rho_l, f.conservative ? e_l : te_l_nc, &x->p_l, &x->c_l);
+        riemann_eos(k, f, rho_r, f.conservative ? e_r : te_r_nc, &x->p_r, &x->c_r);
         if (f.eos == EOS_TAIT) {
             x->u_star = R(0.5) * (u_l + u_r) + (x->c_l - x->c_r) / (k->gamma - R(1.));
             const sph_real c_star =
@@ -189,8 +196,10 @@ SPH_PAIR_FN void riemann_estimate_x(const struct sph_run *run, const struct riem
             x->rho_star = ((x->p_star - R(0.0)) / (k->cs0 * k->cs0)) + k->rho0;
         }
     } else {
-        const sph_real te_l = e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l);
-        const sph_real te_r = e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r);
+        const sph_real te_l =
+            f.conservative ? e_l / rho_l - R(0.5) * (u_l * u_l + w_l * w_l) : te_l_nc;
+        const sph_real te_r =
+            f.conservative ? e_r / rho_r - R(0.5) * (u_r * u_r + w_r * w_r) : te_r_nc;
         riemann_eos(k, f, rho_l, te_l, &x->p_l, &x->c_l);
         riemann_eos(k, f, rho_r, te_r, &x->p_r, &x->c_r);
         riemann_acoustic(rho_l, u_l, x->p_l, x->c_l, rho_r, u_r, x->p_r, x->c_r, &x->u_star,
@@ -203,8 +212,8 @@ SPH_PAIR_FN void riemann_estimate(const struct sph_run *run, sph_real rho_l, sph
                                   sph_real w_l, sph_real e_l, sph_real rho_r, sph_real u_r,
                                   sph_real w_r, sph_real e_r, struct riemann_estimate *x)
 {
-    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma};
-    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, x);
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma, 1};
+    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, R(0.0), rho_r, u_r, w_r, e_r, R(0.0), x);
 }
 
 /* what riemann_hllc_x returns: bits */
@@ -222,11 +231,16 @@ SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const struct riemann_f
 {
     const sph_real u_l = l->u * cos_t + l->w * sin_t, w_l = -l->u * sin_t + l->w * cos_t;
     const sph_real u_r = r->u * cos_t + r->w * sin_t, w_r = -r->u * sin_t + r->w * cos_t;
-    const sph_real rho_l = l->rho, rho_r = r->rho, e_l = l->e, e_r = r->e;
+    const sph_real rho_l = l->rho, rho_r = r->rho;
+    /* the non-conservative formulation's total energies, in the pair's frame */
+    const sph_real e_l =
+        f.conservative ? l->e : rho_l * (l->te + R(0.5) * (u_l * u_l + w_l * w_l));
+    const sph_real e_r =
+        f.conservative ? r->e : rho_r * (r->te + R(0.5) * (u_r * u_r + w_r * w_r));
     const sph_real u0 = R(0.5) * (l->u + r->u), w0 = R(0.5) * (l->w + r->w);
     const sph_real u0_n = u0 * cos_t + w0 * sin_t;
     struct riemann_estimate x;
-    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, rho_r, u_r, w_r, e_r, &x);
+    riemann_estimate_x(run, f, rho_l, u_l, w_l, e_l, l->te, rho_r, u_r, w_r, e_r, r->te, &x);
     const sph_real p_l = x.p_l, c_l = x.c_l, p_r = x.p_r, c_r = x.c_r;
     const sph_real u_star = x.u_star, p_star = x.p_star, rho_star = x.rho_star;
 
@@ -257,6 +271,7 @@ SPH_PAIR_FN int riemann_hllc_x(const struct sph_run *run, const struct riemann_f
     out->u0 = u0;
     out->w0 = w0;
     const sph_real te = out->e / out->rho - R(0.5) * (out->u * out->u + out->w * out->w);
+    out->te = te;
     sph_real c_a;
     riemann_eos(&run->par, f, out->rho, te, &out->p, &c_a);
     return ((in_l | in_sl | in_sr | in_r) ? 0 : RIEMANN_NO_STATE) | (x.slow ? RIEMANN_SLOW : 0);
@@ -268,7 +283,8 @@ SPH_PAIR_FN int riemann_hllc(const struct sph_run *run, sph_real cos_t, sph_real
                              const struct riemann_side *l, const struct riemann_side *r,
                              struct riemann_star *out)
 {
-    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma};
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, run->par.i_gamma,
+                                      SPH_OPT(run, riemann) != RIEMANN_NONCONSERVATIVE};
     return riemann_hllc_x(run, f, cos_t, sin_t, l, r, out) ? -1 : 0;
 }
 

@@ -124,15 +124,20 @@ struct riemann_ctx {
 
 /* the states of the pair (i, j) at their midpoint: the particles' own
  * (first order) or extrapolated along the last sweep's gradients, limited */
-SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, int j,
-                               sph_pos drx, sph_pos drz, sph_real drho, sph_real drhou,
-                               sph_real drhow, sph_real de, struct riemann_side *l,
-                               struct riemann_side *r)
+SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int conservative, const int tvd,
+                               int i, int j, sph_pos drx, sph_pos drz, sph_real drho,
+                               sph_real drhou, sph_real drhow, sph_real de,
+                               struct riemann_side *l, struct riemann_side *r)
 {
     const struct sph_particles *p = &run->p;
     if (!tvd) {
-        *l = (struct riemann_side){p->rho[i], p->u[i], p->w[i], p->etot[i]};
-        *r = (struct riemann_side){p->rho[j], p->u[j], p->w[j], p->etot[j]};
+        if (conservative) {
+            *l = (struct riemann_side){p->rho[i], p->u[i], p->w[i], p->etot[i], R(0.0)};
+            *r = (struct riemann_side){p->rho[j], p->u[j], p->w[j], p->etot[j], R(0.0)};
+        } else {
+            *l = (struct riemann_side){p->rho[i], p->u[i], p->w[i], R(0.0), p->te[i]};
+            *r = (struct riemann_side){p->rho[j], p->u[j], p->w[j], R(0.0), p->te[j]};
+        }
         return;
     }
 #if SPH_LEGACY_EXACT
@@ -164,6 +169,18 @@ SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, 
     riemann_limiter(beta, dr_i, dr_j, -drho, &lr_i, &lr_j);
     l->rho = p->rho[i] + lr_i;
     r->rho = p->rho[j] - lr_j;
+    if (!conservative) {
+        /* the non-conservative formulation's fields themselves */
+        l->u = p->u[i] + lu_i;
+        l->w = p->w[i] + lw_i;
+        r->u = p->u[j] - lu_j;
+        r->w = p->w[j] - lw_j;
+        l->te = p->te[i] + le_i;
+        r->te = p->te[j] - le_j;
+        l->e = r->e = R(0.0);
+        return;
+    }
+    l->te = r->te = R(0.0);
 #if SPH_LEGACY_EXACT
     l->u = p->u[i] + lu_i / l->rho;
     l->w = p->w[i] + lw_i / l->rho;
@@ -184,6 +201,66 @@ SPH_PAIR_FN void riemann_sides(const struct sph_run *run, const int tvd, int i, 
  * stride] and tj[t * stride]; returns riemann_hllc_x's status (where it
  * found no state the terms are not to be added). f and tvd: the
  * options, constants in the batches' instantiations. */
+/* the conservative formulation's flux, density, volume and energy terms
+ * of the interface state a (g*: 2 V_other grad W as each side sees it;
+ * d2: (v_i - v_j) . grad W) */
+SPH_PAIR_FN void riemann_conservative_terms(const struct riemann_star *a, sph_real gx_i,
+                                            sph_real gz_i, sph_real gx_j, sph_real gz_j,
+                                            sph_real d2, sph_real pv_i, sph_real pv_j,
+                                            sph_real *ti, sph_real *tj, int stride)
+{
+#define RT_I(NAME) ti[RT_##NAME * stride]
+#define RT_J(NAME) tj[RT_##NAME * stride]
+    const sph_real fx1 = a->rho * a->u * (a->u - a->u0) + a->p, fx2 = a->rho * a->w * (a->u - a->u0);
+    const sph_real fz1 = a->rho * a->u * (a->w - a->w0), fz2 = a->rho * a->w * (a->w - a->w0) + a->p;
+    RT_I(AX_FLUX) = -(fx1 * gx_j + fx2 * gz_j);
+    RT_I(AZ_FLUX) = -(fz1 * gx_j + fz2 * gz_j);
+    RT_J(AX_FLUX) = fx1 * gx_i + fx2 * gz_i;
+    RT_J(AZ_FLUX) = fz1 * gx_i + fz2 * gz_i;
+    const sph_real d2a_i = (a->u - a->u0) * gx_i + (a->w - a->w0) * gz_i;
+    const sph_real d2a_j = (a->u - a->u0) * gx_j + (a->w - a->w0) * gz_j;
+    RT_I(AR) = -(a->rho * d2a_j);
+    RT_J(AR) = a->rho * d2a_i;
+    RT_I(AVOL) = -(d2 * pv_j);
+    RT_J(AVOL) = -(d2 * pv_i);
+    RT_I(ATE) = -(a->e * d2a_j + a->p * (a->u * gx_j + a->w * gz_j));
+    RT_J(ATE) = a->e * d2a_i + a->p * (a->u * gx_i + a->w * gz_i);
+#undef RT_I
+#undef RT_J
+}
+
+/* the non-conservative formulation's (iRiemannSolver = 2): the interface
+ * pressure's accelerations, the density and thermal energy rates from the
+ * interface velocity relative to each particle's (oi, oj: 1/rho; u_*,
+ * w_*: the particles' velocities, rho_*: densities) */
+SPH_PAIR_FN void riemann_nonconservative_terms(const struct riemann_star *a, sph_real gx_i,
+                                               sph_real gz_i, sph_real gx_j, sph_real gz_j,
+                                               sph_real u_i, sph_real w_i, sph_real rho_i,
+                                               sph_real oi, sph_real u_j, sph_real w_j,
+                                               sph_real rho_j, sph_real oj, sph_real *ti,
+                                               sph_real *tj, int stride)
+{
+#define RT_I(NAME) ti[RT_##NAME * stride]
+#define RT_J(NAME) tj[RT_##NAME * stride]
+    RT_I(AX_FLUX) = -(a->p * gx_j * oi);
+    RT_I(AZ_FLUX) = -(a->p * gz_j * oi);
+    RT_J(AX_FLUX) = a->p * gx_i * oj;
+    RT_J(AZ_FLUX) = a->p * gz_i * oj;
+    const sph_real d2a_i = (a->u - u_j) * gx_i + (a->w - w_j) * gz_i;
+    const sph_real d2a_j = (a->u - u_i) * gx_j + (a->w - w_i) * gz_j;
+    RT_I(AR) = -(rho_i * d2a_j);
+    RT_J(AR) = rho_j * d2a_i;
+    RT_I(ATE) = -(a->p * d2a_j * oi);
+    RT_J(ATE) = a->p * d2a_i * oj;
+    RT_I(AVOL) = RT_J(AVOL) = R(0.0);
+#undef RT_I
+#undef RT_J
+}
+
+/* The terms of the fluid pair (i, j) (W and grad W given) into ti[t *
+ * stride] and tj[t * stride]; returns riemann_hllc_x's status (where it
+ * found no state the terms are not to be added). f and tvd: the
+ * options, constants in the batches' instantiations. */
 SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const struct riemann_flavour f,
                                     const int tvd, int i, int j, sph_pos drx, sph_pos drz,
                                     sph_real rr2, sph_real wab, sph_real frx, sph_real frz,
@@ -193,26 +270,30 @@ SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const struct riem
     const struct sph_particles *p = &run->p;
     const sph_real dux = p->u[i] - p->u[j], duz = p->w[i] - p->w[j];
     const sph_real one_over_rhobar = R(2.0) / (p->rho[i] + p->rho[j]);
+    /* the differences i - j of the reconstructed fields: rho, then rho u,
+     * rho w and E (conservative) or u, w and e (non-conservative) */
     const sph_real drho = p->rho[i] - p->rho[j];
-    const sph_real drhou = p->mu[i] - p->mu[j], drhow = p->mw[i] - p->mw[j];
-    const sph_real de = p->etot[i] - p->etot[j];
+    const sph_real drhou = f.conservative ? p->mu[i] - p->mu[j] : dux;
+    const sph_real drhow = f.conservative ? p->mw[i] - p->mw[j] : duz;
+    const sph_real de = f.conservative ? p->etot[i] - p->etot[j] : p->te[i] - p->te[j];
     const sph_real one_over_rad = R(1.0) / r_sqrt(rr2);
     const sph_real sin_t = (sph_real)(-drz * one_over_rad), cos_t = (sph_real)(-drx * one_over_rad);
     struct riemann_side l, r;
-    riemann_sides(run, tvd, i, j, drx, drz, drho, drhou, drhow, de, &l, &r);
+    riemann_sides(run, f.conservative, tvd, i, j, drx, drz, drho, drhou, drhow, de, &l, &r);
     struct riemann_star a;
     const int status = riemann_hllc_x(run, f, cos_t, sin_t, &l, &r, &a);
 #define RT_I(NAME) ti[RT_##NAME * stride]
 #define RT_J(NAME) tj[RT_##NAME * stride]
-    const sph_real fx1 = a.rho * a.u * (a.u - a.u0) + a.p, fx2 = a.rho * a.w * (a.u - a.u0);
-    const sph_real fz1 = a.rho * a.u * (a.w - a.w0), fz2 = a.rho * a.w * (a.w - a.w0) + a.p;
     /* 2 V_other grad W, as each side sees it (one gradient: no correction) */
     const sph_real gx_j = p->pvol[j] * R(2.0) * frx, gz_j = p->pvol[j] * R(2.0) * frz;
     const sph_real gx_i = p->pvol[i] * R(2.0) * frx, gz_i = p->pvol[i] * R(2.0) * frz;
-    RT_I(AX_FLUX) = -(fx1 * gx_j + fx2 * gz_j);
-    RT_I(AZ_FLUX) = -(fz1 * gx_j + fz2 * gz_j);
-    RT_J(AX_FLUX) = fx1 * gx_i + fx2 * gz_i;
-    RT_J(AZ_FLUX) = fz1 * gx_i + fz2 * gz_i;
+    if (f.conservative)
+        riemann_conservative_terms(&a, gx_i, gz_i, gx_j, gz_j, dux * frx + duz * frz,
+                                   p->pvol[i], p->pvol[j], ti, tj, stride);
+    else
+        riemann_nonconservative_terms(&a, gx_i, gz_i, gx_j, gz_j, p->u[i], p->w[i], p->rho[i],
+                                      p->orho[i], p->u[j], p->w[j], p->rho[j], p->orho[j], ti,
+                                      tj, stride);
 
     /* the CSPH gradients: sum_j V_j (phi_j - phi_i) grad_i W */
     const sph_real fnx_i = p->pvol[j] * frx, fnz_i = p->pvol[j] * frz;
@@ -242,16 +323,6 @@ SPH_PAIR_FN int riemann_fluid_terms(const struct sph_run *run, const struct riem
     RT_I(AZ_VISC) = p->m[j] * temp * duz;
     RT_J(AX_VISC) = -(p->m[i] * temp * dux);
     RT_J(AZ_VISC) = -(p->m[i] * temp * duz);
-
-    const sph_real d2a_i = (a.u - a.u0) * gx_i + (a.w - a.w0) * gz_i;
-    const sph_real d2a_j = (a.u - a.u0) * gx_j + (a.w - a.w0) * gz_j;
-    RT_I(AR) = -(a.rho * d2a_j);
-    RT_J(AR) = a.rho * d2a_i;
-    const sph_real d2 = dux * frx + duz * frz;
-    RT_I(AVOL) = -(d2 * p->pvol[j]);
-    RT_J(AVOL) = -(d2 * p->pvol[i]);
-    RT_I(ATE) = -(a.e * d2a_j + a.p * (a.u * gx_j + a.w * gz_j));
-    RT_J(ATE) = a.e * d2a_i + a.p * (a.u * gx_i + a.w * gz_i);
 
     /* XSPH */
     const sph_real xj = p->m[j] * wab * one_over_rhobar, xi = p->m[i] * wab * one_over_rhobar;
@@ -297,6 +368,22 @@ static inline void riemann_wall_pair(struct sph_run *run, int f, int b, sph_pos 
         w = (struct monaghan_wall){s->xn[kb],     s->zn[kb],     s->xt[kb], s->zt[kb],
                                    s->d_prev[kb], s->d_next[kb], p->z[b],  p->u[b], p->w[b]};
         monaghan_force(&run->par, &w, drx, drz, dux, duz, p->cs[f], p->z[f], &fx, &fz);
+    }
+    if (SPH_OPT(run, riemann) == RIEMANN_NONCONSERVATIVE) {
+        /* the non-conservative formulation: the wall force as an
+         * acceleration, then the wall viscosity (SOLVER_SPEC.md §4.6);
+         * r . grad W in position precision, the same either way round */
+        const struct sph_params *k = &run->par;
+        const sph_real rr2 = (sph_real)(drx * drx + drz * drz);
+        sph_real wab, frx, frz;
+        kernel_eval(k, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
+        const sph_pos rgrad = drx * frx + drz * frz;
+        const sph_real temp = (sph_real)(p->pvol[f] * k->visc_wall * (rgrad / (rr2 + k->eta2)));
+        RIEMANN_SUM(run, ax, f) = RIEMANN_SUM(run, ax, f) + fx;
+        RIEMANN_SUM(run, az, f) = RIEMANN_SUM(run, az, f) + fz;
+        RIEMANN_SUM(run, ax, f) = RIEMANN_SUM(run, ax, f) + temp * dux;
+        RIEMANN_SUM(run, az, f) = RIEMANN_SUM(run, az, f) + temp * duz;
+        return;
     }
     RIEMANN_SUM(run, ax, f) = RIEMANN_SUM(run, ax, f) + fx * p->rho[f];
     RIEMANN_SUM(run, az, f) = RIEMANN_SUM(run, az, f) + fz * p->rho[f];
@@ -379,7 +466,8 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
     }
     sph_real wab, frx, frz, ti[RT_COUNT], tj[RT_COUNT];
     kernel_eval(k, SPH_OPT(run, kernel), rr2, drx, drz, &wab, &frx, &frz);
-    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, k->i_gamma};
+    const struct riemann_flavour f = {SPH_OPT(run, eos), 0, k->i_gamma,
+                                      SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE};
     if (riemann_fluid_terms(run, f, k->tvd, i, j, drx, drz, rr2, wab, frx, frz, ti, tj, 1)) {
         riemann_note_failure(ctx, i, j);
         return;
@@ -395,14 +483,15 @@ SPH_PAIR_FN void riemann_pair(struct sph_run *run, struct riemann_ctx *ctx, int 
  * equation of state and the reconstruction constants (the Tait equation,
  * the fast cube root, and water's exponent 7 unrolled: vectorised), each
  * pair the cube root took out of its range again with pow */
-#define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, GAMMA, TVD)                                            \
+#define RIEMANN_TERMS_LOOP(KFN, EOS, FAST, GAMMA, TVD, CONS)                                      \
     RIEMANN_SIMD_##FAST for (int q = 0; q < nf8; q++)                                             \
     {                                                                                             \
         sph_real w_, fx_, fz_;                                                                    \
         KFN(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);                              \
         b->vdt[q] = riemann_visc_dt(run, b->fi[q], b->fj[q], b->fdrx[q], b->fdrz[q], b->frr2[q]); \
         b->status[q] =                                                                            \
-            riemann_fluid_terms(run, (struct riemann_flavour){EOS, FAST, GAMMA}, TVD, b->fi[q],   \
+            riemann_fluid_terms(run, (struct riemann_flavour){EOS, FAST, GAMMA, CONS}, TVD,       \
+                                b->fi[q],                                                         \
                                 b->fj[q], b->fdrx[q], b->fdrz[q],                                 \
                                 b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
                                 RIEMANN_BATCH_CAP);                                               \
@@ -430,22 +519,29 @@ static inline int riemann_pad(struct riemann_batch *b)
     {                                                                                             \
         const struct sph_params *k = &run->par;                                                   \
         const int nf8 = riemann_pad(b);                                                           \
-        if (SPH_OPT(run, eos) == EOS_TAIT && k->i_gamma == 7) {                                   \
+        const int cons = SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE;                           \
+        if (SPH_OPT(run, eos) == EOS_TAIT && k->i_gamma == 7 && cons) {                           \
             if (k->tvd)                                                                           \
-                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 1)                             \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 1, 1)                          \
             else                                                                                  \
-                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 0)                             \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 0, 1)                          \
+        } else if (SPH_OPT(run, eos) == EOS_TAIT && k->i_gamma == 7) {                            \
+            if (k->tvd)                                                                           \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 1, 0)                          \
+            else                                                                                  \
+                RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, 7, 0, 0)                          \
         } else if (SPH_OPT(run, eos) == EOS_TAIT) {                                               \
-            RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, k->i_gamma, k->tvd)                   \
+            RIEMANN_TERMS_LOOP(kernel_##kname, EOS_TAIT, 1, k->i_gamma, k->tvd, cons)             \
         } else {                                                                                  \
-            RIEMANN_TERMS_LOOP(kernel_##kname, SPH_OPT(run, eos), 0, k->i_gamma, k->tvd)          \
+            RIEMANN_TERMS_LOOP(kernel_##kname, SPH_OPT(run, eos), 0, k->i_gamma, k->tvd, cons)    \
         }                                                                                         \
         for (int q = 0; q < b->nf; q++)                                                           \
             if (b->status[q] & RIEMANN_SLOW) {                                                    \
                 sph_real w_, fx_, fz_;                                                            \
                 kernel_##kname(k, b->frr2[q], b->fdrx[q], b->fdrz[q], &w_, &fx_, &fz_);           \
                 b->status[q] = riemann_fluid_terms(                                               \
-                    run, (struct riemann_flavour){SPH_OPT(run, eos), 0, k->i_gamma}, k->tvd,      \
+                    run, (struct riemann_flavour){SPH_OPT(run, eos), 0, k->i_gamma, cons},        \
+                    k->tvd,                                                                       \
                     b->fi[q], b->fj[q], b->fdrx[q],                                               \
                     b->fdrz[q], b->frr2[q], w_, fx_, fz_, &b->ti[0][q], &b->tj[0][q],             \
                     RIEMANN_BATCH_CAP);                                                           \
@@ -639,8 +735,12 @@ static void riemann_before(struct sph_run *run)
     for (size_t i = a; i < b; i++) {
         p->ax[i] = p->az[i] = p->ar[i] = p->avol[i] = p->ate[i] = R(0.0);
         p->ux[i] = p->wx[i] = R(0.0);
-        p->mu[i] = p->vrhou[i] / p->pvol[i];
-        p->mw[i] = p->vrhow[i] / p->pvol[i];
+        if (SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE) {
+            p->mu[i] = p->vrhou[i] / p->pvol[i];
+            p->mw[i] = p->vrhow[i] / p->pvol[i];
+        } else {
+            p->orho[i] = R(1.0) / p->rho[i];
+        }
 #define RIEMANN_KEEP(f)                                                                           \
     p->go_##f[i] = p->g_##f[i];                                                                   \
     p->g_##f[i] = R(0.0);
@@ -686,6 +786,10 @@ static void riemann_after(struct sph_run *run)
     sph_share(&run->shares, (size_t)k->nb, p->n, &a, &b);
     pair_records_unpack(run->cells.acc, 16, a, b, &l);
 #endif
+    /* (the non-conservative formulation's sums are the rates: the
+     * integrators add gravity) */
+    if (SPH_OPT(run, riemann) != RIEMANN_CONSERVATIVE)
+        return;
     sph_share(&run->shares, (size_t)k->nb, p->n, &a, &b);
     for (size_t i = a; i < b; i++) {
         const sph_real v = p->pvol[i];
