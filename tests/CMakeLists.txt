@@ -432,6 +432,9 @@ set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case
 sph_test(restart_bodies_Case6 LABEL reliability
          COMMAND bash ${SCRIPTS}/restart_bodies.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case6/Case6.txt 0.1002 0.21 0.01 1e-5)
+# (three minutes under the sanitizers, whose pass leaves it out: the bodies'
+# file is read there by Case6's runs and the fuzz harness)
+set_tests_properties(restart_bodies_Case6 PROPERTIES LABELS "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
