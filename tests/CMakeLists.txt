@@ -461,6 +461,8 @@ foreach(e body_mass body_leaves)
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/float_box.yaml ${e})
 endforeach()
+# (the body's flight is a minute under the sanitizers: their pass leaves it out)
+set_tests_properties(solve_error_body_leaves PROPERTIES LABELS "errors;long")
 sph_test(tools_help LABEL errors
          COMMAND bash ${SCRIPTS}/tools_help.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphsolve-legacy> $<TARGET_FILE:sphcompare>
