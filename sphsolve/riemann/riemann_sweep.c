@@ -567,24 +567,80 @@ riemann_block(const sph_real (*t)[RIEMANN_BATCH_CAP], int fb, __m512d lo[8], __m
     pair_transpose8(hi);
 }
 
-/* The in-order pass into the records: pair after pair, i's record in
- * registers over its consecutive fluid pairs (stored before any other
- * pair, which adds to the records itself) */
-static void riemann_apply_records(struct sph_run *run, struct riemann_ctx *ctx)
+#endif
+
+/* The in-order pass: pair after pair in the order found, the sums of i
+ * held over its consecutive fluid pairs (stored before any other pair,
+ * which adds to the sums itself). With records (AVX-512) each pair's terms
+ * are transposed eight pairs at a time and added as two vectors per
+ * particle; else the arrays one sum at a time. */
+static void riemann_apply(struct sph_run *run, struct riemann_ctx *ctx)
 {
     struct riemann_batch *b = &ctx->b;
-    double *acc = run->cells.acc;
-    _Static_assert(RIEMANN_BATCH_CAP % 8 == 0, "the batch holds whole blocks of eight");
-    __m512d ilo[8], ihi[8], jlo[8], jhi[8];
-    int fb = -8, cur = -1;
-    __m512d alo = _mm512_setzero_pd(), ahi = _mm512_setzero_pd();
+    int cur = -1;
     sph_real vdt = ctx->visc_dt;
+#if RIEMANN_RECORDS
+    _Static_assert(RIEMANN_BATCH_CAP % 8 == 0, "the batch holds whole blocks of eight");
+    double *acc = run->cells.acc;
+    __m512d ilo[8], ihi[8], jlo[8], jhi[8];
+    __m512d alo = _mm512_setzero_pd(), ahi = _mm512_setzero_pd();
+    int fb = -8;
+#define RIEMANN_HOLD_LOAD()                                                                       \
+    do {                                                                                          \
+        alo = _mm512_loadu_pd(acc + (size_t)cur * 16);                                            \
+        ahi = _mm512_loadu_pd(acc + (size_t)cur * 16 + 8);                                        \
+    } while (0)
+#define RIEMANN_HOLD_STORE()                                                                      \
+    do {                                                                                          \
+        _mm512_storeu_pd(acc + (size_t)cur * 16, alo);                                            \
+        _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);                                        \
+    } while (0)
+#define RIEMANN_PAIR_ADD(f, j)                                                                    \
+    do {                                                                                          \
+        if ((f) >= fb + 8) {                                                                      \
+            fb = (f) & ~7;                                                                        \
+            riemann_block(b->ti, fb, ilo, ihi);                                                   \
+            riemann_block(b->tj, fb, jlo, jhi);                                                   \
+        }                                                                                         \
+        const int k_ = (f) - fb;                                                                  \
+        alo = _mm512_add_pd(alo, ilo[k_]);                                                        \
+        ahi = _mm512_add_pd(ahi, ihi[k_]);                                                        \
+        double *aj_ = acc + (size_t)(j) * 16;                                                     \
+        _mm512_storeu_pd(aj_, _mm512_add_pd(_mm512_loadu_pd(aj_), jlo[k_]));                      \
+        _mm512_storeu_pd(aj_ + 8, _mm512_add_pd(_mm512_loadu_pd(aj_ + 8), jhi[k_]));              \
+    } while (0)
+#else
+    struct sph_particles *p = &run->p;
+    /* the sums' arrays in locals (the stores of sums cannot change them) */
+#define RIEMANN_HELD(field)                                                                       \
+    sph_real h_##field = R(0.0);                                                                  \
+    sph_real *const s_##field = p->field;
+    RIEMANN_SUM_LIST(RIEMANN_HELD)
+#undef RIEMANN_HELD
+#define RIEMANN_LOAD(field) h_##field = s_##field[cur];
+#define RIEMANN_STORE(field) s_##field[cur] = h_##field;
+#define RIEMANN_ADD(NAME, field)                                                                  \
+    h_##field = h_##field + b->ti[RT_##NAME][f_];                                                 \
+    s_##field[j_] = s_##field[j_] + b->tj[RT_##NAME][f_];
+#define RIEMANN_HOLD_LOAD()                                                                       \
+    do {                                                                                          \
+        RIEMANN_SUM_LIST(RIEMANN_LOAD)                                                            \
+    } while (0)
+#define RIEMANN_HOLD_STORE()                                                                      \
+    do {                                                                                          \
+        RIEMANN_SUM_LIST(RIEMANN_STORE)                                                           \
+    } while (0)
+#define RIEMANN_PAIR_ADD(f, j)                                                                    \
+    do {                                                                                          \
+        const int f_ = (f), j_ = (j);                                                             \
+        RIEMANN_FOLDED_LIST(RIEMANN_ADD)                                                          \
+    } while (0)
+#endif
     for (int q = 0; q < b->n; q++) {
         const int f = b->fluid[q], i = b->i[q], j = b->j[q];
         if (f < 0) {
             if (cur >= 0) {
-                _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
-                _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
+                RIEMANN_HOLD_STORE();
                 cur = -1;
             }
             vdt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]), vdt);
@@ -596,43 +652,33 @@ static void riemann_apply_records(struct sph_run *run, struct riemann_ctx *ctx)
             riemann_note_failure(ctx, i, j);
             continue;
         }
-        if (f >= fb + 8) {
-            fb = f & ~7;
-            riemann_block(b->ti, fb, ilo, ihi);
-            riemann_block(b->tj, fb, jlo, jhi);
-        }
         if (i != cur) {
-            if (cur >= 0) {
-                _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
-                _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
-            }
+            if (cur >= 0)
+                RIEMANN_HOLD_STORE();
             cur = i;
-            alo = _mm512_loadu_pd(acc + (size_t)cur * 16);
-            ahi = _mm512_loadu_pd(acc + (size_t)cur * 16 + 8);
+            RIEMANN_HOLD_LOAD();
         }
-        const int k = f - fb;
-        alo = _mm512_add_pd(alo, ilo[k]);
-        ahi = _mm512_add_pd(ahi, ihi[k]);
-        double *aj = acc + (size_t)j * 16;
-        _mm512_storeu_pd(aj, _mm512_add_pd(_mm512_loadu_pd(aj), jlo[k]));
-        _mm512_storeu_pd(aj + 8, _mm512_add_pd(_mm512_loadu_pd(aj + 8), jhi[k]));
+        RIEMANN_PAIR_ADD(f, j);
     }
-    if (cur >= 0) {
-        _mm512_storeu_pd(acc + (size_t)cur * 16, alo);
-        _mm512_storeu_pd(acc + (size_t)cur * 16 + 8, ahi);
-    }
+    if (cur >= 0)
+        RIEMANN_HOLD_STORE();
+#undef RIEMANN_HOLD_LOAD
+#undef RIEMANN_HOLD_STORE
+#undef RIEMANN_PAIR_ADD
+#ifdef RIEMANN_ADD
+#undef RIEMANN_ADD
+#undef RIEMANN_LOAD
+#undef RIEMANN_STORE
+#endif
     ctx->visc_dt = vdt;
     b->n = b->nf = 0;
 }
-#endif
 
 /* Runs and empties the batch: the fluid pairs' terms, then every pair in
- * the order found. The sums of i stay in registers over its consecutive
- * fluid pairs (no other pair of the run touches them). */
+ * the order found (riemann_apply). */
 static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
 {
     struct riemann_batch *b = &ctx->b;
-    struct sph_particles *p = &run->p;
     if (b->n == 0)
         return;
     if (b->nf > 0) {
@@ -642,57 +688,7 @@ static void riemann_flush(struct sph_run *run, struct riemann_ctx *ctx)
         }
 #undef RIEMANN_KERNEL_CALL
     }
-#if RIEMANN_RECORDS
-    (void)p;
-    riemann_apply_records(run, ctx);
-    return;
-#endif
-    int cur = -1;
-    sph_real vdt = ctx->visc_dt;
-    /* the sums' arrays in locals (the stores of sums cannot change them) */
-#define RIEMANN_HELD(field)                                                                       \
-    sph_real h_##field = R(0.0);                                                                  \
-    sph_real *const s_##field = p->field;
-    RIEMANN_SUM_LIST(RIEMANN_HELD)
-#undef RIEMANN_HELD
-#define RIEMANN_LOAD(field) h_##field = s_##field[cur];
-#define RIEMANN_STORE(field) s_##field[cur] = h_##field;
-    for (int q = 0; q < b->n; q++) {
-        const int f = b->fluid[q], i = b->i[q], j = b->j[q];
-        if (f < 0) {
-            if (cur >= 0) {
-                RIEMANN_SUM_LIST(RIEMANN_STORE)
-                cur = -1;
-            }
-            vdt = r_max(riemann_visc_dt(run, i, j, b->drx[q], b->drz[q], b->rr2[q]), vdt);
-            riemann_boundary_pair(run, i, j, b->drx[q], b->drz[q]);
-            continue;
-        }
-        vdt = r_max(b->vdt[f], vdt);
-        if (b->status[f] & RIEMANN_NO_STATE) {
-            riemann_note_failure(ctx, i, j);
-            continue;
-        }
-        if (i != cur) {
-            if (cur >= 0) {
-                RIEMANN_SUM_LIST(RIEMANN_STORE)
-            }
-            cur = i;
-            RIEMANN_SUM_LIST(RIEMANN_LOAD)
-        }
-#define RIEMANN_ADD(NAME, field)                                                                  \
-    h_##field = h_##field + b->ti[RT_##NAME][f];                                                  \
-    s_##field[j] = s_##field[j] + b->tj[RT_##NAME][f];
-        RIEMANN_FOLDED_LIST(RIEMANN_ADD)
-#undef RIEMANN_ADD
-    }
-    if (cur >= 0) {
-        RIEMANN_SUM_LIST(RIEMANN_STORE)
-    }
-#undef RIEMANN_LOAD
-#undef RIEMANN_STORE
-    ctx->visc_dt = vdt;
-    b->n = b->nf = 0;
+    riemann_apply(run, ctx);
 }
 
 /* the pair appended to the thread's batch (run when full) */
