@@ -27,6 +27,12 @@ add_compile_definitions(_POSIX_C_SOURCE=200809L)
 # pass can use the vector square root; the results are the same.
 add_compile_options(-Wall -Wextra -Wundef -Wshadow -Wstrict-prototypes -ffp-contract=off
                     -fno-math-errno)
+# clang warns where it declines an `omp simd` loop (the pair terms, the
+# stages): the loops are right either way, and the warning must not stop a
+# -Werror build
+if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-Wno-pass-failed)
+endif()
 # The pair pass is vectorised (pair_batch.h); the host's vector width makes
 # it about 1.2x faster than baseline x86-64 SSE2, with identical results
 # (IEEE square root and division are correctly rounded at any width, and
