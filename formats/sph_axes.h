@@ -98,12 +98,12 @@
     X(a, NONE, none, 0, "none", YES)                                                              \
     X(a, MOLTENI, molteni, 1, "Molteni & Colagrossi (2009)", YES)                                 \
     X(a, FOURTAKAS, fourtakas, 2, "Fourtakas et al. (2019)", YES)                                 \
-    X(a, ANTUONO, antuono, 3, "delta-SPH (Antuono et al. 2010)", NO)
+    X(a, ANTUONO, antuono, 3, "delta-SPH (Antuono et al. 2010)", YES)
 
 #define SPH_MDBC_LIST(X, a)                                                                       \
     X(a, NONE, none, 0, "none", YES)                                                              \
-    X(a, NO_SLIP, no_slip, 1, "mDBC (English et al. 2022), the wall at rest", YES)                \
-    X(a, FREE_SLIP, free_slip, 2, "mDBC, free-slip (English et al. 2022)", NO)
+    X(a, NO_SLIP, no_slip, 1, "mDBC (English et al. 2022), no-slip", YES)                         \
+    X(a, FREE_SLIP, free_slip, 2, "mDBC, free-slip (English et al. 2022)", YES)
 
 #define SPH_SHIFTING_LIST(X, a)                                                                   \
     X(a, NONE, none, 0, "none", YES)                                                              \

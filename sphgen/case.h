@@ -166,6 +166,10 @@ struct sph_case {
     float slope_deg;   /* box floor inclination / beach slope */
     float flat_length; /* beach: length of the flat part */
     int periodic[3];   /* x, y, z */
+    /* beyond the legacy (YAML domain.boundary_layers): the container's
+     * walls and bed as this many layers of the boundary lattice; 0 or 2 is
+     * the legacy's two staggered layers */
+    int boundary_layers;
 
     /* The first answer to each "add ...?" question: the legacy writes it
      * into the feature files (1 = yes, anything else = no). */

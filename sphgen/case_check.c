@@ -99,6 +99,23 @@ int case_check_periodic(int geometry, const int periodic[3], const char **what)
     return -1;
 }
 
+const char *case_check_boundary_layers(const struct sph_case *c)
+{
+    if (c->boundary_layers < 2 || c->boundary_layers > 6)
+        return "2 (the legacy's two staggered layers) to 6";
+    if (c->boundary_layers == 2)
+        return NULL;
+    if (c->boundary != 2)
+        return "2: more layers need dynamic boundaries (options.boundary: dynamic)";
+    if (c->dim != 2)
+        return "2: more layers are not implemented yet in 3D";
+    if (c->geometry != GEOM_BOX || c->slope_deg != 0.0f)
+        return "2: more layers are implemented for a box with a flat floor only";
+    if (c->periodic[0] == 1 || c->periodic[2] == 1)
+        return "2: more layers are not implemented yet with periodicity in x or z";
+    return NULL;
+}
+
 const char *case_check_box_spacing(const struct sph_case *c, int axis, struct case_text *t)
 {
     if (c->geometry != GEOM_BOX)

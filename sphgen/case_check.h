@@ -46,6 +46,9 @@ int case_check_periodic(int geometry, const int periodic[3], const char **what);
  * geometries pass. */
 const char *case_check_box_spacing(const struct sph_case *c, int axis, struct case_text *t);
 
+/* domain.boundary_layers (YAML only): NULL when the case can have them */
+const char *case_check_boundary_layers(const struct sph_case *c);
+
 /* objects */
 const char *case_check_obstacle_shape(int v);
 const char *case_check_obstacle_kind(int boundary, int kind);

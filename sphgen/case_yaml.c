@@ -1034,7 +1034,7 @@ static enum sph_status read_domain(struct yr *y, const struct ymap *root)
     static const char *const allowed[] = {"geometry",  "lattice", "length",  "height",
                                           "dx",        "dz",      "flat_length", "slope",
                                           "periodic",  "dimension", "width", "dy",
-                                          "slope_y",   "left_wall", NULL};
+                                          "slope_y",   "left_wall", "boundary_layers", NULL};
     static const char *const only_3d[] = {"width", "dy", "slope_y", "left_wall", NULL};
     struct sph_case *c = y->c;
     struct ymap m;
@@ -1110,6 +1110,12 @@ static enum sph_status read_domain(struct yr *y, const struct ymap *root)
         c->no_left_wall = !left;
     }
     TRY(read_periodic(y, &m));
+    TRY(get_int(y, &m, "boundary_layers", OPT, &c->boundary_layers, &a));
+    if (a.v) {
+        const char *why = case_check_boundary_layers(c);
+        if (why)
+            return bad(y, &a, why);
+    }
     return finish(y, &m);
 }
 

@@ -312,6 +312,9 @@ static void write_domain(struct strbuf *sb, const struct sph_case *c)
     snprintf(buf, sizeof buf, "{x: %s, y: %s, z: %s}", flag(c->periodic[0], &x),
              flag(c->periodic[1], &y), flag(c->periodic[2], &z));
     line(sb, in, "periodic", buf, NULL);
+    if (c->boundary_layers > 2)
+        int_line(sb, in, "boundary_layers", c->boundary_layers,
+                 "walls and bed this many layers thick (the legacy: 2)");
 }
 
 static void write_walls(struct strbuf *sb, const struct sph_case *c)

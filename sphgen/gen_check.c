@@ -21,9 +21,14 @@ static void no_fluid(const struct gen *g, FILE *warnings)
 static void outside(const struct gen *g, FILE *warnings)
 {
     const struct sph_case *c = g->c;
-    const double xlo = -1.01 * g->dx, xhi = c->lx + 1.01 * g->dx;
-    const double zlo = -1.01 * g->dz, zhi = c->lz + 1.01 * g->dz;
-    const double ylo = -1.01 * g->dy, yhi = c->ly + 1.01 * g->dy;
+    /* the legacy's outer layer lies half a spacing outside the wall, and
+     * the wall up to half a spacing outside the box (N = nint(LX/dx));
+     * more boundary layers (domain.boundary_layers) half a spacing each */
+    const double out = c->boundary_layers > 2 ? 0.5 * c->boundary_layers : 1.0;
+    const double f = out + 0.01;
+    const double xlo = -f * g->dx, xhi = c->lx + f * g->dx;
+    const double zlo = -f * g->dz, zhi = c->lz + f * g->dz;
+    const double ylo = -f * g->dy, yhi = c->ly + f * g->dy;
     size_t count = 0;
     int first = 0;
     for (size_t i = 0; i < g->p.n; i++)
@@ -37,14 +42,16 @@ static void outside(const struct gen *g, FILE *warnings)
     if (g->dim == 3)
         fprintf(warnings,
                 "%s:%d: warning: %s: %zu particle(s) outside the box [0, %.9g] x [0, %.9g] x "
-                "[0, %.9g] (by more than a spacing), the first: %d at (%.9g, %.9g, %.9g)\n",
+                "[0, %.9g] (by more than %g spacing%s), the first: %d at (%.9g, %.9g, %.9g)\n",
                 c->source, s->line, s->what, count, (double)c->lx, (double)c->ly, (double)c->lz,
+                out, out == 1.0 ? "" : "s",
                 first, g->p.x[first - 1], g->p.y[first - 1], g->p.z[first - 1]);
     else
         fprintf(warnings,
                 "%s:%d: warning: %s: %zu particle(s) outside the box [0, %.9g] x [0, %.9g] (by "
-                "more than a spacing), the first: %d at (%.9g, %.9g)\n",
-                c->source, s->line, s->what, count, (double)c->lx, (double)c->lz, first,
+                "more than %g spacing%s), the first: %d at (%.9g, %.9g)\n",
+                c->source, s->line, s->what, count, (double)c->lx, (double)c->lz, out,
+                out == 1.0 ? "" : "s", first,
                 g->p.x[first - 1], g->p.z[first - 1]);
 }
 

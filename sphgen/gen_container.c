@@ -6,6 +6,48 @@
 
 #include "gen.h"
 
+/* ---- More layers (YAML domain.boundary_layers, a box with a flat floor,
+ * case_check_boundary_layers): in half spacings (a, b) = (2x/dx, 2z/dz) the
+ * legacy's two layers are points of the lattice a = b (mod 2): a wall's
+ * layer l is the column a = -l (left) or 2N + l (right) from b = -l up,
+ * the bed's layer l the row b = -l over 2 - l <= a <= 2N - 2 + l. Layers 0
+ * and 1 are the legacy's own; layers 2 and on continue the lattice
+ * outwards and fill the corners between them. Each side's layers 2 and on
+ * follow its legacy layers in the file. Each end wall also takes the
+ * column next to it, a = 1 and a = 2N - 1 (odd b, 1 <= b <= 2L - 1): the
+ * legacy leaves them empty between its inner layers and a fill from
+ * XMin = dx to XMax = LX - dx (whose columns run over 2 <= a <= 2N - 2),
+ * while the bed's b = 1 row holds fluid. mDBC's interface lies half a
+ * layer inside the innermost one: an empty column there is a gap the
+ * fluid slumps into, and with it a still tank circulates. */
+
+static int layers(const struct gen *g)
+{
+    return g->c->boundary_layers > 2 ? g->c->boundary_layers : 2;
+}
+
+static int emit_half(struct gen *g, long a, long b)
+{
+    return gen_emit(g, (double)a * 0.5 * g->dx, (double)b * 0.5 * g->dz, 0, 0) ? 0 : -1;
+}
+
+/* the column a from b = -l to the wall's top (2L, or 2L - 1 off the lattice's parity) */
+static int wall_layer(struct gen *g, long a, int l)
+{
+    for (long b = -l; b <= 2L * g->L; b += 2)
+        if (emit_half(g, a, b))
+            return -1;
+    return 0;
+}
+
+static int bed_layer(struct gen *g, int l)
+{
+    for (long a = 2 - l; a <= 2L * g->N - 2 + l; a += 2)
+        if (emit_half(g, a, -l))
+            return -1;
+    return 0;
+}
+
 void gen_link(struct gen *g, int nn, int prev, int next)
 {
     g->p.prev[nn - 1] = prev;
@@ -42,6 +84,12 @@ static int left_wall(struct gen *g)
         for (int k = 0; k <= L; k++)
             if (!gen_emit(g, -0.5f * g->dx, (k - 0.5f) * g->dz, 0, 0))
                 return -1;
+        for (int l = 2; l < layers(g); l++)
+            if (wall_layer(g, -l, l))
+                return -1;
+        for (long b = 1; layers(g) > 2 && b <= 2L * L - 1; b += 2)
+            if (emit_half(g, 1, b))
+                return -1;
     } else if (g->c->boundary == 1) {
         for (int k = 0; k <= L; k++) {
             int nn = gen_emit(g, 0.0, k * g->dz, 0, 0);
@@ -70,6 +118,12 @@ static int right_wall(struct gen *g, int n0, float beta)
                 return -1;
         for (int k = lini; k <= L; k++)
             if (!gen_emit(g, (N + 0.5f) * g->dx, (k - 0.5f) * g->dz, 0, 0))
+                return -1;
+        for (int l = 2; l < layers(g); l++)
+            if (wall_layer(g, 2L * N + l, l))
+                return -1;
+        for (long b = 1; layers(g) > 2 && b <= 2L * L - 1; b += 2)
+            if (emit_half(g, 2L * N - 1, b))
                 return -1;
     } else if (g->c->boundary == 1) {
         for (int k = lini; k <= L; k++) {
@@ -102,6 +156,9 @@ static int bed(struct gen *g, int n0, int n, float beta, int ns, int nf)
                 return -1;
         for (int i = n0; i <= n - 1; i++)
             if (!gen_emit(g, (i + 0.5f) * g->dx, (i - n0) * g->dx * tb + 0.0f - 0.5f * g->dz, 0, 0))
+                return -1;
+        for (int l = 2; l < layers(g); l++)
+            if (bed_layer(g, l))
                 return -1;
     } else if (g->c->boundary == 1) {
         for (int i = ns; i <= nf; i++) {

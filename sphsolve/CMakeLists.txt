@@ -20,6 +20,7 @@ set(SPH_SOLVER_SOURCES
     boundary/normals.c
     viscosity/sps_stress.c
     diffusion/density_diffusion.c
+    diffusion/density_gradient.c
     objects/objects.c
     objects/gate.c
     objects/paddle.c

@@ -18,6 +18,9 @@
 #define KC_FIELDS(X) X(kc_scale)
 #define KGC_FIELDS(X)                                                                             \
     X(kgc_m11) X(kgc_m12) X(kgc_m21) X(kgc_m22) X(kgc_l11) X(kgc_l12) X(kgc_l21) X(kgc_l22)
+#define DSPH_FIELDS(X)                                                                            \
+    X(dsph_xx) X(dsph_xz) X(dsph_zz) X(dsph_gx) X(dsph_gz)                                        \
+    SPH_3D(X(dsph_xy) X(dsph_yy) X(dsph_yz) X(dsph_gy))
 #define CONSERVATIVE_FIELDS(X)                                                                    \
     X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(vol_o) X(vrho_o) X(vrhou_o) X(vrhow_o)             \
     X(vte_o)
@@ -27,7 +30,7 @@
     X(orho) X(avol)
 #define OPTIONAL_FIELDS(X)                                                                        \
     SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
-    KGC_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)
+    KGC_FIELDS(X) DSPH_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -81,6 +84,9 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (SPH_OPT(run, kernel_correction) == KERNEL_CORRECTION_KGC) {
         KGC_FIELDS(ALLOC)
+    }
+    if (SPH_OPT(run, density_diffusion) == DENSITY_DIFFUSION_ANTUONO) {
+        DSPH_FIELDS(ALLOC)
     }
     if (SPH_OPT(run, riemann) == RIEMANN_CONSERVATIVE) {
         CONSERVATIVE_FIELDS(ALLOC)

@@ -55,6 +55,7 @@ struct sph_params {
      * series of (1 + x)^(1/gamma) - 1, c[k] the coefficient of x^(k+1) */
     sph_real dd_delta, dd_coef, dd_a;
     sph_real dd_series[16];
+    int dd_dsph; /* 1: delta-SPH's, with the renormalised gradients (density_gradient.h) */
 };
 
 /* Particles, 0-based arrays; particle k of the legacy numbering is [k-1]. */
@@ -96,6 +97,11 @@ struct sph_particles {
      * formed before every force sweep (kernel_correction_kgc.c) */
     sph_real *kgc_m11, *kgc_m12, *kgc_m21, *kgc_m22;
     sph_real *kgc_l11, *kgc_l12, *kgc_l21, *kgc_l22;
+    /* only with delta-SPH density diffusion (NULL otherwise): the
+     * renormalisation matrix's upper triangle and the density gradient's
+     * sums, then the gradient itself (diffusion/density_gradient.h) */
+    sph_real *dsph_xx, *dsph_xz, *dsph_zz, *dsph_gx, *dsph_gz;
+    SPH_3D(sph_real *dsph_xy, *dsph_yy, *dsph_yz, *dsph_gy;)
     /* only with the conservative formulation (iRiemannSolver = 1; NULL
      * otherwise; SOLVER_SPEC.md §2.8): the conserved state of each particle,
      * its mass V rho (vrho; m stays the loaded mass, for the energies),
@@ -134,7 +140,8 @@ struct sph_particles {
  * (pair/force_sweep.h; their values: pair/pair_terms.h VIEW_VALUE_*). A
  * body keeps the first n of them that its inputs need. */
 #define SPH_VIEW_LIST(X)                                                                          \
-    X(U) SPH_3D(X(V)) X(W) X(RHO) X(CS) X(PR) X(M) X(TR) X(TXX) X(TXZ) X(TZZ) X(PVOL)
+    X(U) SPH_3D(X(V)) X(W) X(RHO) X(CS) X(PR) X(M) X(TR) X(TXX) X(TXZ) X(TZZ) X(PVOL) X(DGX)      \
+    SPH_3D(X(DGY)) X(DGZ)
 enum {
 #define SPH_VIEW_ENUM(f) VIEW_##f,
     SPH_VIEW_LIST(SPH_VIEW_ENUM)
@@ -185,8 +192,11 @@ struct sph_cells {
 /* The ghost nodes of modified dynamic boundaries (boundary/mdbc.h), one
  * per boundary particle in storage order; NULL without mDBC. */
 struct sph_mdbc {
-    sph_pos *gx, *gz;
+    sph_pos *gx, *gz; /* each boundary particle's ghost node */
     SPH_3D(sph_pos *gy;)
+    sph_real *wall_u, *wall_w; /* its velocity as the case gives it: the wall's */
+    SPH_3D(sph_real *wall_v;)
+    unsigned char *mirrored; /* bit q: its ghost mirrored along axis q (x, [y,] z) */
 };
 
 /* A moving object (objects/objects.h): boundary particles first..last

@@ -11,19 +11,28 @@
  *    surface of Molteni's term pulls the densities together (it is of the
  *    size of the hydrostatic gradient),
  *    Fourtakas's is left with the second-order remainder only, below
- *    rho0 g 2h / B of Molteni's. */
+ *    rho0 g 2h / B of Molteni's;
+ *  - delta-SPH (Antuono et al. 2010): on a linear density field sampled on
+ *    a perturbed lattice with free surfaces, the renormalised gradients are
+ *    exact and the term vanishes to rounding; Molteni's does not. */
 #include "boundary/pair_dynamic.h"
 #include "check.h"
 #include "diffusion/density_diffusion.h"
+#include "diffusion/density_gradient.h"
 #include "kernel/kernel.h"
+#include "particles.h"
 
 static struct sph_run run;
 
-/* the term of one pair with grad_i W = f r_ij; D_i and D_j */
-static void pair_term(sph_real f, const double dr[3], double rho_i, double rho_j, double mi,
-                      double mj, sph_real fluid, double *di, double *dj)
+/* the term of one pair with grad_i W = f r_ij and (delta-SPH) the sum of
+ * the two renormalised gradients gs (x, y, z); D_i and D_j */
+static void pair_term_g(sph_real f, const double dr[3], double rho_i, double rho_j, double mi,
+                        double mj, sph_real fluid, const double gs[3], double *di, double *dj)
 {
     sph_real in[PAIR_INPUTS] = {0}, ti[PAIR_TERMS] = {0}, tj[PAIR_TERMS] = {0};
+    in[IN_DGX_SUM] = (sph_real)gs[0];
+    SPH_3D(in[IN_DGY_SUM] = (sph_real)gs[1];)
+    in[IN_DGZ_SUM] = (sph_real)gs[2];
     in[IN_RHO_SUM] = (sph_real)(rho_i + rho_j);
     in[IN_DRHO] = (sph_real)(rho_i - rho_j);
     in[IN_MI] = (sph_real)mi;
@@ -41,6 +50,13 @@ static void pair_term(sph_real f, const double dr[3], double rho_i, double rho_j
     *dj = (double)tj[TERM_RHO_D];
 }
 
+static void pair_term(sph_real f, const double dr[3], double rho_i, double rho_j, double mi,
+                      double mj, sph_real fluid, double *di, double *dj)
+{
+    static const double zero[3] = {0, 0, 0};
+    pair_term_g(f, dr, rho_i, rho_j, mi, mj, fluid, zero, di, dj);
+}
+
 static enum sph_status setup(int member, double coef_B)
 {
     struct sph_err err;
@@ -52,6 +68,125 @@ static enum sph_status setup(int member, double coef_B)
     if (st)
         printf("set-up: %s\n", err.msg);
     return st;
+}
+
+/* a deterministic perturbation in [-0.5, 0.5) */
+static double jitter(unsigned *s)
+{
+    *s = *s * 1103515245u + 12345u;
+    return ((*s >> 8) & 0xffff) / 65536.0 - 0.5;
+}
+
+/* delta-SPH against Molteni on the linear field rho = 1000 + 30 x [+ 20 y]
+ * - 50 z sampled on a lattice perturbed by up to 0.15 dx, a block of fluid
+ * with free surfaces on every side (no boundary): the renormalised
+ * gradients (density_gradient.h) are the field's own to rounding at every
+ * particle, and delta-SPH's term summed over each particle's neighbours
+ * vanishes to rounding, at the surface too, where Molteni's does not */
+static void linear_field(void)
+{
+    struct sph_params *k = &run.par;
+    struct sph_err err;
+    const double dx = 0.01, grad[3] = {30, 20, -50};
+    const int nx = 10, ny = SPH_DIM == 3 ? 8 : 1, nz = 9;
+    const size_t n = (size_t)nx * (size_t)ny * (size_t)nz;
+    struct sph_particles *p = &run.p;
+    CHECK(particles_alloc(p, n, &err) == SPH_OK);
+    sph_real **a[] = {&p->dsph_xx, &p->dsph_xz, &p->dsph_zz, &p->dsph_gx, &p->dsph_gz,
+                      SPH_3D(&p->dsph_xy, &p->dsph_yy, &p->dsph_yz, &p->dsph_gy, )};
+    for (size_t q = 0; q < sizeof a / sizeof a[0]; q++)
+        CHECK((*a[q] = calloc(n, sizeof(sph_real))) != NULL);
+    unsigned seed = 11;
+    size_t i = 0;
+    for (int iz = 0; iz < nz; iz++)
+        for (int iy = 0; iy < ny; iy++)
+            for (int ix = 0; ix < nx; ix++, i++) {
+                p->x[i] = (ix + 0.3 * jitter(&seed)) * dx;
+                SPH_3D(p->y[i] = (iy + 0.3 * jitter(&seed)) * dx;)
+                p->z[i] = (iz + 0.3 * jitter(&seed)) * dx;
+                double y = 0;
+                SPH_3D(y = (double)p->y[i];)
+                (void)iy;
+                p->rho[i] = (sph_real)(1000 + grad[0] * p->x[i] + grad[1] * y + grad[2] * p->z[i]);
+                p->m[i] = p->rho[i] * (sph_real)pow(dx, SPH_DIM);
+                p->pvol[i] = p->m[i] / p->rho[i];
+            }
+    k->h = (sph_real)(1.3 * dx);
+    k->h2 = k->h * k->h;
+    k->one_over_h = R(1.0) / k->h;
+    k->fourh2 = R(4.0) * k->h2;
+    CHECK(kernel_init(k, KERNEL_WENDLAND, (sph_real)M_PI) == 0);
+    /* d = r_i - r_j, f = grad_i W over every pair within the support */
+#define PAIRS_BEGIN                                                                               \
+    for (size_t pi = 0; pi < n; pi++)                                                             \
+        for (size_t pj = pi + 1; pj < n; pj++) {                                                  \
+            const double d[3] = {(double)(p->x[pi] - p->x[pj]),                                   \
+                                 SPH_DIM == 3 ? (double)(SPH_3D(p->y[pi] - p->y[pj]) SPH_2D(0)) : 0, \
+                                 (double)(p->z[pi] - p->z[pj])};                                  \
+            const double rr2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];                           \
+            if (!(rr2 < (double)k->fourh2))                                                       \
+                continue;                                                                         \
+            sph_real w, f;                                                                        \
+            kernel_eval(k, KERNEL_WENDLAND, (sph_real)rr2, &w, &f);
+#define PAIRS_END }
+    PAIRS_BEGIN
+    dsph_pair(p, (int)pi, (int)pj, (sph_real)d[0], SPH_3D((sph_real)d[1],) (sph_real)d[2],
+              f * (sph_real)d[0], SPH_3D(f * (sph_real)d[1],) f * (sph_real)d[2]);
+    PAIRS_END
+    double gerr = 0;
+    int singular = 0;
+    for (size_t q = 0; q < n; q++) {
+        dsph_finish(p, q);
+        const double g[3] = {(double)p->dsph_gx[q], SPH_DIM == 3 ? (double)SPH_3D(p->dsph_gy[q]) SPH_2D(0) : 0,
+                             (double)p->dsph_gz[q]};
+        if (g[0] == 0 && g[1] == 0 && g[2] == 0) {
+            singular++;
+            continue;
+        }
+        for (int c = 0; c < 3; c++)
+            gerr = fmax(gerr, fabs(g[c] - (SPH_DIM == 2 && c == 1 ? 0 : grad[c])));
+    }
+    printf("delta-SPH: renormalised gradients of %zu particles (%d near singular): worst error "
+           "%.3g of |grad rho| ~ 60\n",
+           n, singular, gerr);
+    CHECK(singular == 0);
+    CHECK(gerr < (SPH_SINGLE ? 1e-2 : 1e-9));
+    double sum_d[2][1024] = {{0}};
+    CHECK(n <= 1024);
+    for (int member = 0; member < 2; member++) {
+        CHECK(setup(member ? DENSITY_DIFFUSION_ANTUONO : DENSITY_DIFFUSION_MOLTENI,
+                    400.0 * 1000.0 / 7.0) == SPH_OK);
+        CHECK(k->dd_dsph == member);
+        PAIRS_BEGIN
+        const double gs[3] = {(double)(p->dsph_gx[pi] + p->dsph_gx[pj]),
+                              SPH_DIM == 3 ? (double)SPH_3D(p->dsph_gy[pi] + p->dsph_gy[pj]) SPH_2D(0) : 0,
+                              (double)(p->dsph_gz[pi] + p->dsph_gz[pj])};
+        double di, dj;
+        pair_term_g(f, d, (double)p->rho[pi], (double)p->rho[pj], (double)p->m[pi],
+                    (double)p->m[pj], R(1.0), gs, &di, &dj);
+        sum_d[member][pi] += di;
+        sum_d[member][pj] += dj;
+        PAIRS_END
+    }
+#undef PAIRS_BEGIN
+#undef PAIRS_END
+    /* at the free surface (the top two rows) and everywhere */
+    double worst[2][2] = {{0, 0}, {0, 0}}; /* [member][surface] */
+    for (size_t q = 0; q < n; q++) {
+        const int top = p->z[q] > (nz - 2.5) * dx;
+        for (int member = 0; member < 2; member++)
+            worst[member][top] = fmax(worst[member][top], fabs(sum_d[member][q]));
+    }
+    printf("delta-SPH: largest |sum D_i|: Molteni %.3g (surface %.3g), delta-SPH %.3g (surface "
+           "%.3g) kg/m^3/s\n",
+           worst[0][0], worst[0][1], worst[1][0], worst[1][1]);
+    CHECK(worst[0][1] > 1.0); /* Molteni: delta h c0 |grad rho| / h, about 10 */
+    CHECK(fmax(worst[1][0], worst[1][1]) < (SPH_SINGLE ? 1e-2 : 1e-9) * worst[0][1]);
+    for (size_t q = 0; q < sizeof a / sizeof a[0]; q++) {
+        free(*a[q]);
+        *a[q] = NULL;
+    }
+    particles_free(p);
 }
 
 int main(void)
@@ -150,5 +285,6 @@ int main(void)
     printf("Fourtakas/Molteni = %.3g, x over 2h = %.3g\n",
            fabs(sum[DENSITY_DIFFUSION_FOURTAKAS] / sum[DENSITY_DIFFUSION_MOLTENI]), x2h);
     CHECK(fabs(sum[DENSITY_DIFFUSION_FOURTAKAS]) < x2h * fabs(sum[DENSITY_DIFFUSION_MOLTENI]));
+    linear_field();
     return check_summary("test_density_diffusion");
 }

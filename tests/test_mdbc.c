@@ -9,7 +9,9 @@
  *    field (so, with the linear Morris equation of state, a linear
  *    pressure field) is extrapolated to the boundary particle exactly
  *    (to rounding), where a Shepard average misses it;
- *  - with no fluid around the ghost, rho0.
+ *  - with no fluid around the ghost, rho0;
+ *  - the velocity a boundary particle shows the fluid: a uniform flow
+ *    reversed (no-slip) or mirrored across the wall (free-slip).
  * The cell lists are built here by hand (one list per cell of side 2h), so
  * nothing of cells.c is under test. */
 #include "boundary/mdbc.h"
@@ -166,7 +168,7 @@ int main(void)
     } want[3] = {{10.5 * dx, -0.5 * dx, 10.5 * dx, 0.5 * dx},
                  {-2.5 * dx, 5.5 * dx, 2.5 * dx, 5.5 * dx},
                  {L + 0.5 * dx, -0.5 * dx, L - 0.5 * dx, 0.5 * dx}};
-    size_t want_floor = 0;
+    size_t want_floor = 0, want_at[3] = {0, 0, 0};
     for (int q = 0; q < 3; q++) {
         int found = 0;
         for (size_t i = 0; i < nb; i++) {
@@ -174,6 +176,7 @@ int main(void)
                 (SPH_DIM == 3 && fabs(by[i] - 5.5 * dx) > 1e-9))
                 continue;
             found++;
+            want_at[q] = i;
             if (q == 0)
                 want_floor = i;
             printf("ghost of (%g, %g): (%g, %g), want (%g, %g)\n", bx[i], bz[i],
@@ -253,6 +256,36 @@ int main(void)
     }
     printf("ghosts within 2 kernel radii of the surface: worst error %.3g\n", worst_top);
     CHECK(worst_top < 1e-7);
+
+    /* the velocity the fluid sees: a uniform flow (u, [v,] w) = (0.3, [0.1,]
+     * -0.2) past the wall at rest; the ghost's velocity is its Shepard
+     * average (exact for a uniform field). No-slip reverses it, free-slip
+     * only its components along the normals: the floor particle's w, the
+     * wall particle's u, the corner particle's both. */
+    const double flow[3] = {0.3, 0.1, -0.2}; /* x, y, z */
+    for (size_t j = nb; j < p->n; j++) {
+        p->u[j] = (sph_real)flow[0];
+        SPH_3D(p->v[j] = (sph_real)flow[1];)
+        p->w[j] = (sph_real)flow[2];
+    }
+    /* per particle of want[]: whether x and z are normals */
+    static const int normal[3][2] = {{0, 1}, {1, 0}, {1, 1}};
+    for (int slip = 0; slip < 2; slip++) {
+        run.opt.mdbc = slip ? MDBC_FREE_SLIP : MDBC_NO_SLIP;
+        for (int q = 0; q < 3; q++) {
+            sph_real rho, vb[SPH_DIM];
+            CHECK(mdbc_state(&run, want_at[q], &rho, vb) == 2);
+            const double ux = slip && !normal[q][0] ? flow[0] : -flow[0];
+            const double uz = slip && !normal[q][1] ? flow[2] : -flow[2];
+            printf("%s: boundary particle (%g, %g) sees (u, w) = (%g, %g), want (%g, %g)\n",
+                   slip ? "free-slip" : "no-slip", bx[want_at[q]], bz[want_at[q]], (double)vb[0],
+                   (double)vb[SPH_DIM - 1], ux, uz);
+            CHECK_NEAR(vb[0], ux, 1e-12);
+            CHECK_NEAR(vb[SPH_DIM - 1], uz, 1e-12);
+            SPH_3D(CHECK_NEAR(vb[1], slip ? flow[1] : -flow[1], 1e-12);)
+            CHECK(rho >= k->rho0);
+        }
+    }
     mdbc_free(&run);
     particles_free(&run.p);
     free(run.cells.start[KIND_FLUID]);

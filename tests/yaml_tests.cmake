@@ -20,6 +20,10 @@ sph_test(physics_gen LABEL gen
          COMMAND bash ${SCRIPTS}/physics_gen.sh $<TARGET_FILE:sphgen>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_fourtakas.yaml
                  ${SPH_CASES}/Case1/Case1.yaml ${SPH_CASES}/Case1/Case1.txt)
+# domain.boundary_layers (issue 15): thicker walls on the legacy's lattice
+sph_test(boundary_layers LABEL gen
+         COMMAND bash ${SCRIPTS}/boundary_layers.sh $<TARGET_FILE:sphgen>
+                 ${SPH_CASES}/Case1/Case1.yaml)
 sph_test(yaml_usage LABEL errors
          COMMAND bash ${SCRIPTS}/yaml_usage.sh $<TARGET_FILE:sphgen> ${SPH_CASES}/Case1/Case1.txt)
 

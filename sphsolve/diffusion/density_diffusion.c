@@ -31,6 +31,7 @@ enum sph_status diffusion_setup(struct sph_run *run, const char *path, struct sp
     struct sph_params *k = &run->par;
     const int dd = SPH_OPT(run, density_diffusion);
     k->dd_coef = k->dd_a = R(0.0);
+    k->dd_dsph = dd == DENSITY_DIFFUSION_ANTUONO;
     for (int q = 0; q < DD_SERIES_TERMS; q++)
         k->dd_series[q] = R(0.0);
     if (dd == DENSITY_DIFFUSION_NONE)

@@ -7,6 +7,11 @@
  * Fourtakas et al. (2019): rho_j - rho_i less its hydrostatic value,
  *   rho0 [(1 + rho0 g z_ij / B)^(1/gamma) - 1],  z_ij = z_i - z_j (Tait),
  * so that a fluid at rest is not diffused towards uniform density.
+ * Antuono et al. (2010), delta-SPH: Molteni's psi less the renormalised
+ * density gradients of both particles (density_gradient.h),
+ *   psi_ij = 2 (rho_j - rho_i) (r_j - r_i) / |r_ij|^2 - (<grad rho>_i + <grad rho>_j),
+ * which vanishes, pair by pair, on a linear density field (hydrostatic
+ * water's included, so no correction of Fourtakas's kind is needed).
  *
  * With r_ij = r_i - r_j (the pair's dr) and s = dr . grad W / |dr|^2 as
  * each side sees the gradient (the kernel's f without KGC):
@@ -65,8 +70,19 @@ SPH_PAIR_FN void density_diffusion_term(const struct sph_params *k, const struct
     sph_real hp, hm;
     diffusion_hydrostatic(k, k->dd_a * (sph_real)g->drz, &hp, &hm);
     const sph_real rho_i = R(0.5) * (s + d), rho_j = R(0.5) * (s - d);
-    PAIR_PUT_I(c, RHO_D, q * PAIR_IN(c, MJ) * rho_i * dot_i * (d + k->rho0 * hp));
-    PAIR_PUT_J(c, RHO_D, q * PAIR_IN(c, MI) * rho_j * dot_j * (k->rho0 * hm - d));
+    /* delta-SPH: less (G_i + G_j) . grad W V_other, G the renormalised
+     * gradients; q rr2/2 = 4 delta h c0/(S^2 - D^2), as for Molteni's
+     * part. 0 for the other members (their inputs are not gathered) */
+    sph_real gi = R(0.0), gj = R(0.0);
+    if (k->dd_dsph) {
+        const sph_real half = R(0.5) * g->rr2;
+        const sph_real gx = PAIR_IN(c, DGX_SUM), gz = PAIR_IN(c, DGZ_SUM);
+        SPH_3D(const sph_real gy = PAIR_IN(c, DGY_SUM);)
+        gi = half * (gx * g->frx SPH_3D(+gy * g->fry) + gz * g->frz);
+        gj = half * (gx * g->frxj SPH_3D(+gy * g->fryj) + gz * g->frzj);
+    }
+    PAIR_PUT_I(c, RHO_D, q * PAIR_IN(c, MJ) * rho_i * (dot_i * (d + k->rho0 * hp) - gi));
+    PAIR_PUT_J(c, RHO_D, q * PAIR_IN(c, MI) * rho_j * (dot_j * (k->rho0 * hm - d) + gj));
 }
 
 #endif

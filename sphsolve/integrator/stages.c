@@ -2,6 +2,7 @@
 
 #include "../boundary/mdbc.h"
 #include "../cells.h"
+#include "../diffusion/density_gradient.h"
 #include "../eos/eos.h"
 #include "../interaction.h"
 #include "../kernel_correction/kernel_correction_kc.h"
@@ -18,23 +19,27 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
     enum sph_status st = cells_refresh(run, err);
     if (st)
         return st;
-    if (SPH_OPT(run, mdbc) != MDBC_NONE)
-        mdbc_update(run); /* the boundary densities from the fluid as it is now */
+    /* mDBC: the boundary densities from the fluid as it is now, and the
+     * velocities the fluid sees at the wall for this sweep only */
+    const int mdbc = SPH_OPT(run, mdbc) != MDBC_NONE;
+    if (mdbc)
+        mdbc_update(run);
     if (SPH_OPT(run, riemann) != RIEMANN_NONE) {
-        if ((st = riemann_forces(run, err)))
-            return st;
-        if (run->ipoute && run->p.curl_a)
-            vorticity_sweep(run);
-        return SPH_OK;
+        st = riemann_forces(run, err);
+    } else {
+        if (run->p.kgc_l11)
+            kernel_correction_kgc(run);
+        if (run->par.dd_dsph)
+            density_gradient(run);
+        interaction_forces(run); /* with SPS the stresses for the next sweep too */
+        if (run->p.kc_scale)
+            kernel_correction_kc(run);
     }
-    if (run->p.kgc_l11)
-        kernel_correction_kgc(run);
-    interaction_forces(run); /* with SPS the stresses for the next sweep too */
-    if (run->p.kc_scale)
-        kernel_correction_kc(run);
-    if (run->ipoute && run->p.curl_a)
+    if (!st && run->ipoute && run->p.curl_a)
         vorticity_sweep(run);
-    return SPH_OK;
+    if (mdbc)
+        mdbc_restore(run);
+    return st;
 }
 
 sph_real stage_half_rho(const struct sph_particles *p, size_t i, sph_real dt, sph_real dt2)

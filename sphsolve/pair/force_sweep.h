@@ -201,6 +201,8 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     (void)diff;
     (void)sound;
     (void)walls;
+    const int dsph = diff && run->par.dd_dsph;
+    (void)dsph;
 /* whether the search forms an input */
 #define FORCE_TAKES(name, when) ((when) && (!walls || FORCE_WALL_INPUT(IN_##name)))
     /* per input: i's value, broadcast, and (in locals: the vector stores

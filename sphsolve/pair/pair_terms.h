@@ -44,6 +44,9 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_VALUE_TXZ(p, i) ((p)->txz[i])
 #define VIEW_VALUE_TZZ(p, i) ((p)->tzz[i])
 #define VIEW_VALUE_PVOL(p, i) ((p)->pvol[i])
+#define VIEW_VALUE_DGX(p, i) ((p)->dsph_gx[i])
+#define VIEW_VALUE_DGY(p, i) ((p)->dsph_gy[i])
+#define VIEW_VALUE_DGZ(p, i) ((p)->dsph_gz[i])
 /* the particle array of each, NULL for the computed ones */
 #define VIEW_ARRAY_U(p) ((p)->u)
 #define VIEW_ARRAY_W(p) ((p)->w)
@@ -57,6 +60,9 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_ARRAY_TXZ(p) ((p)->txz)
 #define VIEW_ARRAY_TZZ(p) ((p)->tzz)
 #define VIEW_ARRAY_PVOL(p) ((p)->pvol)
+#define VIEW_ARRAY_DGX(p) ((p)->dsph_gx)
+#define VIEW_ARRAY_DGY(p) ((p)->dsph_gy)
+#define VIEW_ARRAY_DGZ(p) ((p)->dsph_gz)
 /* such an array from slot first on (NULL for none) */
 static inline const sph_real *pair_view_at(const sph_real *a, int first)
 {
@@ -89,9 +95,10 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
     pair_term_groups(SPH_OPT(run, viscosity), SPH_OPT(run, density_diffusion))
 
 /* The run constants the `when` column of an input list may name: tensile
- * (the kernel's correction), sps, grad and diff (the groups above), and sound:
+ * (the kernel's correction), sps, grad and diff (the groups above), sound:
  * whether the viscosity may read the sound speeds (the artificial one
- * does; it never runs with the SPS group). */
+ * does; it never runs with the SPS group), and dsph: delta-SPH's density
+ * diffusion (a member of the diff group that also reads the gradients). */
 #define PAIR_WHEN_DECLARE(run) PAIR_WHEN_DECLARE_GROUPS(run, PAIR_RUN_GROUPS(run))
 /* the same with the groups given: a constant in code compiled per group set */
 #define PAIR_WHEN_DECLARE_GROUPS(run, GROUPS)                                                     \
@@ -100,6 +107,8 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
     const int grad = ((GROUPS) & PAIR_GROUP_GRAD) != 0;                                           \
     const int diff = ((GROUPS) & PAIR_GROUP_DIFF) != 0;                                           \
     const int sound = ((GROUPS) & PAIR_GROUP_SPS) == 0;                                           \
+    const int dsph = diff && (run)->par.dd_dsph;                                                  \
+    (void)dsph;                                                                                   \
     (void)tensile;                                                                                \
     (void)sps;                                                                                    \
     (void)grad;                                                                                   \
@@ -127,7 +136,10 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
     X(TZZ_SUM)                                                                                    \
     X(VI) /* V_i = m_i/rho_i */                                                                   \
     X(VJ)                                                                                         \
-    X(DRHO) /* rho_i - rho_j (density diffusion) */
+    X(DRHO) /* rho_i - rho_j (density diffusion) */                                               \
+    X(DGX_SUM) /* <grad rho>_i + <grad rho>_j (delta-SPH) */                                      \
+    SPH_3D(X(DGY_SUM))                                                                            \
+    X(DGZ_SUM)
 enum {
 #define PAIR_INPUT_ENUM(name) IN_##name,
     PAIR_INPUT_LIST(PAIR_INPUT_ENUM)
