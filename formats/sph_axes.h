@@ -107,7 +107,7 @@
 
 #define SPH_SHIFTING_LIST(X, a)                                                                   \
     X(a, NONE, none, 0, "none", YES)                                                              \
-    X(a, LIND, lind, 1, "particle shifting (Lind et al. 2012)", NO)
+    X(a, LIND, lind, 1, "particle shifting (Lind et al. 2012)", YES)
 
 /* The axes PHYSICS holds: X(AXIS, field, "key", "what", LIST). AXIS spells
  * SPH_<AXIS> in sph_options.h, field the member of struct sph_physics and

@@ -21,6 +21,7 @@ set(SPH_SOLVER_SOURCES
     viscosity/sps_stress.c
     diffusion/density_diffusion.c
     diffusion/density_gradient.c
+    shifting/shifting.c
     objects/objects.c
     objects/gate.c
     objects/paddle.c

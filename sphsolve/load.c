@@ -310,6 +310,10 @@ static enum sph_status load_physics(struct sph_run *run, char **path, struct sph
                       "%s: density_diffusion: not with a Riemann solver (iRiemannSolver in "
                       "INDAT): its sweep has no diffusion term",
                       *path);
+    if (!st && ph->shifting != SHIFTING_NONE &&
+        (SPH_OPT(run, riemann) != RIEMANN_NONE || SPH_OPT(run, periodic_x)))
+        st = sph_fail(err, SPH_EINPUT, "%s: shifting: not implemented yet with %s", *path,
+                      SPH_OPT(run, periodic_x) ? "x-periodicity" : "a Riemann solver");
 #if SPH_SPECIALISED
 #define LOAD_PHYSICS_BUILT(AXIS, field, key, what, LIST)                                          \
     if (!st && ph->field != sph_built_options.field)                                              \
@@ -327,6 +331,7 @@ static enum sph_status load_physics(struct sph_run *run, char **path, struct sph
     SPH_PHYSICS_AXES(LOAD_PHYSICS_TAKE)
 #undef LOAD_PHYSICS_TAKE
     run->par.dd_delta = (sph_real)ph->dd_delta;
+    run->par.shift_coeff = (sph_real)ph->shift_coeff;
     /* the settings as text, for the snapshot's check of a resumed run */
     struct strbuf sb;
     sb_init(&sb);

@@ -56,6 +56,7 @@ struct sph_params {
     sph_real dd_delta, dd_coef, dd_a;
     sph_real dd_series[16];
     int dd_dsph; /* 1: delta-SPH's, with the renormalised gradients (density_gradient.h) */
+    sph_real shift_coeff; /* particle shifting's A (shifting/shifting.h) */
 };
 
 /* Particles, 0-based arrays; particle k of the legacy numbering is [k-1]. */
@@ -102,6 +103,10 @@ struct sph_particles {
      * sums, then the gradient itself (diffusion/density_gradient.h) */
     sph_real *dsph_xx, *dsph_xz, *dsph_zz, *dsph_gx, *dsph_gz;
     SPH_3D(sph_real *dsph_xy, *dsph_yy, *dsph_yz, *dsph_gy;)
+    /* only with particle shifting (NULL otherwise): grad C and div r of
+     * every particle, between two steps (shifting/shifting.h) */
+    sph_real *shift_cx, *shift_cz, *shift_div;
+    SPH_3D(sph_real *shift_cy;)
     /* only with the conservative formulation (iRiemannSolver = 1; NULL
      * otherwise; SOLVER_SPEC.md §2.8): the conserved state of each particle,
      * its mass V rho (vrho; m stays the loaded mass, for the energies),

@@ -5,6 +5,7 @@
 
 #include "eos/eos.h"
 #include "filter/filter.h"
+#include "shifting/shifting.h"
 #include "cells.h"
 #include "integrator/integrator.h"
 #include "output.h"
@@ -124,6 +125,8 @@ enum sph_status simulation_run(struct sph_run *run, struct sph_err *err)
         }
         run->itime++;
         run->time = run->time + run->dt;
+        if (SPH_OPT(run, shifting) == SHIFTING_LIND)
+            shifting_apply(run, run->dt); /* the fluid's positions, after the step */
         report_step(run);
         /* keep the storage in cell order (it does not change the physics),
          * and the threads' parts of it in proportion to their speeds */

@@ -95,6 +95,8 @@ sph_test_program(test_density_diffusion LABEL unit LIBS sphsolver)
 sph_test_program_3d(test_density_diffusion LABEL unit)
 sph_test_program(test_mdbc LABEL unit LIBS sphsolver)
 sph_test_program_3d(test_mdbc LABEL unit)
+sph_test_program(test_shifting LABEL unit LIBS sphsolver)
+sph_test_program_3d(test_shifting LABEL unit)
 sph_test_program(test_integrators LABEL unit LIBS sphsolver)
 sph_test_program(test_monaghan LABEL unit LIBS sphsolver)
 sph_test_program(test_sps LABEL unit LIBS sphsolver)
@@ -521,7 +523,7 @@ sph_test(compare_strict LABEL errors
          COMMAND bash ${SCRIPTS}/compare_strict.sh $<TARGET_FILE:sphcompare> ${SPH_LEGACY_DIR}/runs/Case1)
 foreach(e missing_ipart missing_indat truncated_ipart short_ipart np_mismatch nan_ipart word_indat
           kernel_correction no_normals verlet_period wedge_no_moving vorticity2 gamma64 kernel4
-          zero_density blowup mdbc_legacy_boundary physics_not_yet fourtakas_no_tait physics_bad)
+          zero_density blowup mdbc_legacy_boundary shifting_periodic fourtakas_no_tait physics_bad)
   sph_test(solve_error_${e} LABEL errors
            COMMAND bash ${SCRIPTS}/solve_errors.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                    ${SPH_CASES}/Case1/Case1.txt ${e})

@@ -17,7 +17,7 @@
 #  - alpha 0.85: what the early front (T = 0.84 to 1.43, where the
 #    experiment lags any of our runs) needs; less lets it run 8 to 16 %
 #    ahead, more slows the late front. The viscosity scales with
-#    alpha c0: alpha 0.425 with sound_coef 40 gives the same surge.
+#    alpha c0 (alpha 0.5 at 40 gave what alpha 1.0 at 20 gives).
 # Keys: README.md, "YAML case files".
 options:
   start: new                        # new, restart, new_with_checkpoints, restart_with_checkpoints

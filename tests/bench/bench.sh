@@ -3,7 +3,7 @@
 #
 #   tests/bench/bench.sh [--build DIR] [--solver NAME] [--threads "1 2"] [--repeat N]
 #                        [--sizes "50k 500k 2M"] [--no-case1] [--legacy PATH]
-#                        [--sizes3d "30k 260k 1M"]
+#                        [--sizes3d "30k 260k 1M"] [--physics]
 #
 # Case1 (the demo dam break, 5 123 particles) to t = 3 s, and the same dam
 # break at a finer spacing (about 50 k, 500 k and 2 M particles) for a short
@@ -20,7 +20,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 src=$(cd "$here/../.." && pwd)
 build="$src/build" solver=sphsolve threads="1 2" repeat=3 sizes="50k 500k 2M" case1=1 legacy=""
-sizes3d=""
+sizes3d="" physics=0
 while [ $# -gt 0 ]; do
     case $1 in
     --build) build=$(cd "$2" && pwd); shift ;;
@@ -30,6 +30,7 @@ while [ $# -gt 0 ]; do
     --sizes) sizes=$2; shift ;;
     --sizes3d) sizes3d=$2; shift ;;
     --no-case1) case1=0 ;;
+    --physics) physics=1 ;;
     --legacy) legacy=$(realpath "$2"); shift ;;
     -h | --help) sed -n '2,20p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
@@ -83,6 +84,30 @@ if [ $case1 -eq 1 ]; then
         measure "$work/case1" "$t"
         row "Case1, t = 3 s" "$t" "$(awk -v w="$med" -v s="$steps" -v np="$np" 'BEGIN { print 1e9 * w / (s * np) }')"
     done
+    if [ $physics -eq 1 ]; then
+        # ratio BASE_MEDIAN: the last measure's median over it
+        ratio() { awk -v a="$med" -v b="$1" 'BEGIN { printf "%.2f", a / b }'; }
+        for t in $threads; do
+            measure "$work/case1" "$t"
+            base=$med
+            for term in "density_diffusion = molteni" "density_diffusion = fourtakas" \
+                "density_diffusion = antuono" "shifting = lind"; do
+                rm -rf "$work/phys" && cp -r "$work/case1" "$work/phys"
+                printf 'version = 1\n%s\n' "$term" > "$work/phys/PHYSICS"
+                measure "$work/phys" "$t"
+                row "Case1 + $term ($(ratio "$base") x)" "$t" "$(awk -v w="$med" -v s="$steps" -v np="$np" 'BEGIN { print 1e9 * w / (s * np) }')"
+            done
+            rm -rf "$work/thick" && mkdir -p "$work/thick"
+            awk '{ print } /^  periodic:/ { print "  boundary_layers: 5" }' "$src/cases/Case1/Case1.yaml" > "$work/thick.yaml"
+            "$sphgen" -q -o "$work/thick" "$work/thick.yaml"
+            measure "$work/thick" "$t"
+            base=$med
+            row "Case1, walls 5 layers" "$t" "$(awk -v w="$med" -v s="$steps" -v np="$np" 'BEGIN { print 1e9 * w / (s * np) }')"
+            printf 'version = 1\nmdbc = free_slip\n' > "$work/thick/PHYSICS"
+            measure "$work/thick" "$t"
+            row "Case1, walls 5 layers + mdbc = free_slip ($(ratio "$base") x)" "$t" "$(awk -v w="$med" -v s="$steps" -v np="$np" 'BEGIN { print 1e9 * w / (s * np) }')"
+        done
+    fi
     if [ -n "$legacy" ]; then
         ltimes=()
         for ((r = 1; r <= repeat; r++)); do

@@ -38,7 +38,7 @@ says "run/INDAT:26: np = 2000000000 particles need about [0-9.]+ GB of memory \(
 solve 25 "1e-9"
 says "run/INDAT:25: h = 1e-09 over a 4 x 4 m domain makes a grid of about 4e\+18 cells of side 2h, more than its 1073741823-cell limit$"
 solve 31 "3.0" SPH_MEMORY_LIMIT=1M
-says "run/INDAT:26: np = 5123 particles need about 1\.[0-9]+ MB of memory \([0-9]+ bytes each\), 1 MB are available$"
+says "run/INDAT:26: np = 5123 particles need about [0-9.]+ MB of memory \([0-9]+ bytes each\), 1 MB are available$"
 solve 32 "1e-7"
 says "run: the run would write about [0-9.]+ (TB|PB) \(30000000 outputs of 579 kB each, to t = 3 s\) and [0-9.]+ [kMGT]?B are free there"
 [ $fail -eq 0 ] && echo "ok: too-big cases refused before they allocate, with the numbers"

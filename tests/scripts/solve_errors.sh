@@ -48,8 +48,8 @@ periodic_3d)     set_line INDAT 6 "           1"
 mdbc_legacy_boundary) # PHYSICS: mDBC on the legacy generator's two staggered layers
                  printf 'version = 1\nmdbc = no_slip\n' > "$work/PHYSICS"
                  regex="/PHYSICS: mdbc: the boundary at the x = min side is 0.03 m thick behind its interface, the kernel reaches 2h = 0.07806 m" ;;
-physics_not_yet) printf 'version = 1\nshifting = lind\n' > "$work/PHYSICS"
-                 regex="/PHYSICS: shifting: lind \(particle shifting \(Lind et al. 2012\) particle shifting\): not implemented yet" ;;
+shifting_periodic) printf 'version = 1\nshifting = lind\n' > "$work/PHYSICS"; set_line INDAT 6 "           1"
+                 regex="/PHYSICS: shifting: not implemented yet with x-periodicity" ;;
 fourtakas_no_tait) printf 'version = 1\ndensity_diffusion = fourtakas\n' > "$work/PHYSICS"; set_line INDAT 10 "           3"
                  regex="/PHYSICS: density_diffusion: fourtakas: its hydrostatic correction is the Tait equation of state's; the case has Morris's \(use molteni\)" ;;
 physics_bad)     printf 'version = 1\ndensity_diffusion = fourtakis\n' > "$work/PHYSICS"
