@@ -58,8 +58,14 @@ function(sph_test name)
   if(SPH_HAVE_LEGACY)
     list(APPEND env "SPH_LEGACY_DIR=${SPH_LEGACY_DIR}")
   endif()
+  # OpenMP threads that sleep at a barrier instead of spinning: ctest -j
+  # runs tests of two threads side by side, and a spinning thread holds the
+  # core its peer in the other test needs (two Case6 runs side by side on two
+  # cores: 47 s spinning, 18 s passive). Tests are not timed; the benchmarks
+  # keep the default.
   set_tests_properties(${name} PROPERTIES LABELS "${T_LABEL}" SKIP_RETURN_CODE 77
-                       ENVIRONMENT "${env}")
+                       ENVIRONMENT "${env}"
+                       ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:PASSIVE")
 endfunction()
 
 function(sph_test_program name)
