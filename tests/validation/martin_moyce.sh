@@ -110,22 +110,21 @@ if command -v gnuplot > /dev/null; then
         echo "set output '$plot'"
         echo "set datafile separator ','"
         echo "set multiplot layout 1,2"
+        # panel SERIES X_COLUMN Y_COLUMN: the experiment's series and every run's
+        panel() {
+            printf "plot '%s' using (strcol(1) eq '%s' ? \$2 : 1/0):3 with points pt 7 lc rgb 'black' title 'Martin & Moyce (1952)'" "$csv" "$1"
+            for s in "${series[@]}"; do
+                IFS='|' read -r name file <<< "$s"
+                printf ", '%s' using %d:%d with lines title '%s'" "$file" "$2" "$3" "$name"
+            done
+            echo
+        }
         echo "set key left top font 'Sans,9'"
         echo "set xlabel 'T = t sqrt(2g/a)'; set ylabel 'front Z = x / a'; set xrange [0:3.4]"
-        printf "plot '%s' using (strcol(1) eq 'front' ? \$2 : 1/0):3 with points pt 7 lc rgb 'black' title 'Martin & Moyce (1952)'" "$csv"
-        for s in "${series[@]}"; do
-            IFS='|' read -r name file <<< "$s"
-            printf ", '%s' using 2:3 with lines title '%s'" "$file" "$name"
-        done
-        echo
+        panel front 2 3
         echo "set key right top font 'Sans,9'"
         echo "set xlabel 'tau = t sqrt(g/a)'; set ylabel 'column H* = h / 2a'; set xrange [0:2.4]"
-        printf "plot '%s' using (strcol(1) eq 'height' ? \$2 : 1/0):3 with points pt 7 lc rgb 'black' title 'Martin & Moyce (1952)'" "$csv"
-        for s in "${series[@]}"; do
-            IFS='|' read -r name file <<< "$s"
-            printf ", '%s' using 4:5 with lines title '%s'" "$file" "$name"
-        done
-        echo
+        panel height 4 5
         echo "unset multiplot"
     } > "$work/plot.gp"
     gnuplot "$work/plot.gp" && echo "plot: $plot" >&2
