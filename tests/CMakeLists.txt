@@ -517,6 +517,7 @@ set_tests_properties(restart_bodies_Case6 PROPERTIES LABELS "reliability;long")
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
+set_tests_properties(output_faults PROPERTIES LABELS "reliability;long")
 sph_test(refuse_too_big LABEL errors
          COMMAND bash ${SCRIPTS}/refuse_too_big.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
@@ -555,6 +556,9 @@ sph_test(tools_help LABEL errors
 sph_test(solve_report LABEL errors
          COMMAND bash ${SCRIPTS}/solve_report.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
+# long (out of the sanitizer pass, for CI's 30 minutes: a minute there
+# each), as output_faults: the normal build's pass runs both
+set_tests_properties(solve_report PROPERTIES LABELS "errors;long")
 sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
          $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
