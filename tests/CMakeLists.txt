@@ -437,6 +437,12 @@ sph_test(threads_periodic LABEL agreement
 sph_test(threads_kgc LABEL agreement
          COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_kgc.txt 0.1 1 2)
+# the terms of issue 15 together (delta-SPH's gradient sweep, mDBC no-slip,
+# shifting) on a coarse dam break: the same files on 1 and 2 threads
+sph_test(threads_all_terms LABEL agreement
+         COMMAND bash ${SCRIPTS}/threads.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_all_terms.yaml 0.065 1 2)
+set_tests_properties(threads_all_terms PROPERTIES ENVIRONMENT "" PROCESSORS 2)
 # the sanitizer pass leaves these out (long): the wave is 3 minutes under
 # ASan on the paths of the hydrostatic tank; the seam's and KGC's code runs
 # there in periodic_channel, test_neighbours and test_kernel_correction
@@ -514,10 +520,16 @@ sph_test(restart_bodies_Case6 LABEL reliability
 # (three minutes under the sanitizers, whose pass leaves it out: the bodies'
 # file is read there by Case6's runs and the fuzz harness)
 set_tests_properties(restart_bodies_Case6 PROPERTIES LABELS "reliability;long")
+# the sanitizer pass fills the disk at one point (each fault's path once:
+# all three were a minute there); the normal pass at three
+if(SPH_SANITIZE)
+  set(SPH_FULL_DISK_POINTS "400")
+else()
+  set(SPH_FULL_DISK_POINTS "0 400 1000")
+endif()
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt)
-set_tests_properties(output_faults PROPERTIES LABELS "reliability;long")
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt "${SPH_FULL_DISK_POINTS}")
 sph_test(refuse_too_big LABEL errors
          COMMAND bash ${SCRIPTS}/refuse_too_big.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
@@ -556,9 +568,6 @@ sph_test(tools_help LABEL errors
 sph_test(solve_report LABEL errors
          COMMAND bash ${SCRIPTS}/solve_report.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
-# long (out of the sanitizer pass, for CI's 30 minutes: a minute there
-# each), as output_faults: the normal build's pass runs both
-set_tests_properties(solve_report PROPERTIES LABELS "errors;long")
 sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
          $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>

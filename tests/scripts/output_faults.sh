@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# output_faults.sh SPHGEN SPHSOLVE SPHCOMPARE CASEFILE: output that cannot be
+# output_faults.sh SPHGEN SPHSOLVE SPHCOMPARE CASEFILE [POINTS]: output that cannot be
 # written stops the run with exit 1, naming the file and the cause, and
 # leaves no partial file: a file-size limit (ulimit -f) and a full disk (a
 # small tmpfs, in a private mount namespace) hit at several points, then the
 # run resumed once there is room gives the files of an uninterrupted run; a
 # read-only file system and a directory the user may not write to stop the
-# run before it writes anything.
+# run before it writes anything. POINTS: the kB left on the full disk, one
+# run each (default "0 400 1000"; the sanitizer pass takes one: each fault's
+# path once).
 set -u
-sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4
+sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4 points=${5:-0 400 1000}
 here=$(cd "$(dirname "$0")" && pwd)
 fail=0
 
@@ -146,6 +148,6 @@ if ! "${ns[@]}" true 2> /dev/null; then
     exit 77
 fi
 "${ns[@]}" bash "$here/output_faults.sh" --disk "$sphgen" "$sphsolve" "$sphcompare" "$work" "$ref" \
-    0 400 1000 || fail=1
+    $points || fail=1
 [ $fail -eq 0 ] && echo "ok: file-size limit, full disk, read-only and unwritable directories"
 exit $fail

@@ -68,7 +68,7 @@ has "$work/verbose" '^  ENERGY$' "verbose: files written"
 fresh
 # a terminal: the bar is redrawn in place (at most twice a second, so
 # slow it down with one thread and a longer run)
-sed -i "31s/.*/0.3/" "$work/run/INDAT"
+sed -i "31s/.*/0.15/" "$work/run/INDAT"
 script -qec "'$sphsolve' -t 1 '$work/run'" /dev/null > "$work/tty" 2>&1 || { echo "FAIL: run on a terminal"; fail=1; }
 has "$work/tty" $'\r\\[[#.]{30}\\] +[0-9.]+%  t = ' "terminal: progress bar"
 has "$work/tty" 'steps/s' "terminal: steps/s"
