@@ -4,6 +4,8 @@
  * rho_i = sum_j m_j (beta0 + beta1 . r_ij) W_ij, which reproduces linear
  * density fields exactly. A is inverted by the legacy's unpivoted Crout
  * LU, singular cases fall back to Shepard. */
+#include <math.h>
+
 #include "../eos/eos.h"
 #include "../kernel/kernel.h"
 #include "../parallel.h"
@@ -143,6 +145,13 @@ static int lu_decompose(const sph_real a[MLS_N][MLS_N], sph_real lu[MLS_N][MLS_N
     }
     if (r_fabs(dmin) < R(1E-14) * r_fabs(dmax))
         return 1;
+    /* a zero pivot met on the way (no pivoting) leaves infinities and NaNs,
+     * which the tests above let through (a NaN compares false): singular
+     * too. Where every entry is finite nothing changes. */
+    for (int i = 0; i < MLS_N; i++)
+        for (int j = 0; j < MLS_N; j++)
+            if (!isfinite((double)l[i][j]) || !isfinite((double)u[i][j]))
+                return 1;
     for (int i = 0; i < MLS_N; i++)
         for (int j = 0; j < MLS_N; j++)
             lu[i][j] = j > i ? u[i][j] : l[i][j];
