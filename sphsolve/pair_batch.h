@@ -24,7 +24,7 @@
 /* per pair: the inputs pass 1a gathers, and the terms pass 1b writes
  * for each of the two particles (pair/pair_terms.h: PAIR_INPUTS,
  * PAIR_TERMS, checked there) */
-#define SPH_BATCH_INPUTS (16 SPH_3D(+2))
+#define SPH_BATCH_INPUTS (18 SPH_3D(+2))
 #define SPH_BATCH_TERMS (15 SPH_3D(+3))
 
 /* 128 pairs: about 50 KB with every row, of which a run touches the rows of

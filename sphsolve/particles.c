@@ -1,5 +1,6 @@
 #include "particles.h"
 
+#include "diffusion/density_diffusion.h"
 #include "parallel.h"
 
 #include <stdlib.h>
@@ -21,6 +22,7 @@
 #define DSPH_FIELDS(X)                                                                            \
     X(dsph_xx) X(dsph_xz) X(dsph_zz) X(dsph_gx) X(dsph_gz)                                        \
     SPH_3D(X(dsph_xy) X(dsph_yy) X(dsph_yz) X(dsph_gy))
+#define DD_FIELDS(X) X(dd_inner)
 #define SHIFT_FIELDS(X) X(shift_cx) X(shift_cz) X(shift_div) SPH_3D(X(shift_cy))
 #define CONSERVATIVE_FIELDS(X)                                                                    \
     X(vrho) X(vrhou) X(vrhow) X(vte) X(etot) X(vol_o) X(vrho_o) X(vrhou_o) X(vrhow_o)             \
@@ -31,7 +33,7 @@
     X(orho) X(avol)
 #define OPTIONAL_FIELDS(X)                                                                        \
     SPS_FIELDS(X) VERLET_FIELDS(X) BEEMAN_FIELDS(X) VORTICITY_FIELDS(X) KC_FIELDS(X)             \
-    KGC_FIELDS(X) DSPH_FIELDS(X) SHIFT_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)
+    KGC_FIELDS(X) DSPH_FIELDS(X) DD_FIELDS(X) SHIFT_FIELDS(X) CONSERVATIVE_FIELDS(X) RIEMANN_FIELDS(X)
 
 enum sph_status particles_alloc(struct sph_particles *p, size_t n, struct sph_err *err)
 {
@@ -88,6 +90,9 @@ enum sph_status particles_alloc_options(struct sph_run *run, struct sph_err *err
     }
     if (SPH_OPT(run, density_diffusion) == DENSITY_DIFFUSION_ANTUONO) {
         DSPH_FIELDS(ALLOC)
+    }
+    if (diffusion_beside_walls(run)) {
+        DD_FIELDS(ALLOC)
     }
     if (SPH_OPT(run, shifting) == SHIFTING_LIND) {
         SHIFT_FIELDS(ALLOC)

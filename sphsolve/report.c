@@ -66,7 +66,8 @@ static void start_text(const struct sph_run *run, const char *dir, FILE *o, int 
     {                                                                                             \
         LIST(REPORT_PHYSICS_NAME, op->field)                                                      \
         if (op->field && !strcmp(key, "density_diffusion"))                                       \
-            fprintf(o, " density diffusion, delta = %.6g", (double)k->dd_delta);                  \
+            fprintf(o, " density diffusion, delta = %.6g%s", (double)k->dd_delta,                 \
+                    k->dd_walls ? " (none within 2h of the walls)" : "");                         \
     }
     SPH_PHYSICS_AXES(REPORT_PHYSICS)
 #undef REPORT_PHYSICS
@@ -121,7 +122,7 @@ void report_start(struct sph_run *run, const char *dir)
     struct sph_report *r = &run->report;
     r->t0 = r->last = wall_now();
     r->first_step = r->last_step = run->itime;
-    r->last_time = (double)run->time;
+    r->last_time = r->first_time = (double)run->time;
     r->tty = !run->quiet && isatty(fileno(run->log));
     if (!run->quiet)
         start_text(run, dir, run->log, run->verbose);
@@ -206,8 +207,10 @@ static void output_line(const struct sph_run *run, const char *what, double wall
 {
     fprintf(o, "%-10s t = %-12.7g step %-8ld dt = %-12.6g wall %8.1f s", what, (double)run->time,
             run->itime, (double)run->dt, wall);
-    if (run->par.tmax > 0 && wall > 0 && run->time > 0) {
-        double frac = (double)run->time / (double)run->par.tmax;
+    /* the rate of this process: a resumed run's wall clock starts at its snapshot */
+    const double t0 = run->report.first_time, span = (double)run->par.tmax - t0;
+    if (span > 0 && wall > 0 && (double)run->time > t0) {
+        double frac = ((double)run->time - t0) / span;
         if (frac > 0 && frac < 1)
             fprintf(o, "  ETA %.0f s", wall * (1 - frac) / frac);
     }

@@ -56,6 +56,9 @@ struct sph_params {
     sph_real dd_delta, dd_coef, dd_a;
     sph_real dd_series[16];
     int dd_dsph; /* 1: delta-SPH's, with the renormalised gradients (density_gradient.h) */
+    /* 1 with dynamic boundaries without mDBC: a fluid particle with a
+     * boundary particle within 2h takes no diffusion (dd_inner) */
+    int dd_walls;
     sph_real shift_coeff; /* particle shifting's A (shifting/shifting.h) */
 };
 
@@ -102,6 +105,11 @@ struct sph_particles {
      * renormalisation matrix's upper triangle and the density gradient's
      * sums, then the gradient itself (diffusion/density_gradient.h) */
     sph_real *dsph_xx, *dsph_xz, *dsph_zz, *dsph_gx, *dsph_gz;
+    /* only with density diffusion beside dynamic boundaries (par.dd_walls;
+     * NULL otherwise): 1 for a fluid particle with no boundary particle
+     * within 2h, else 0, formed before every force sweep
+     * (diffusion_inner, density_diffusion.h) */
+    sph_real *dd_inner;
     SPH_3D(sph_real *dsph_xy, *dsph_yy, *dsph_yz, *dsph_gy;)
     /* only with particle shifting (NULL otherwise): grad C and div r of
      * every particle, between two steps (shifting/shifting.h) */
@@ -146,7 +154,7 @@ struct sph_particles {
  * body keeps the first n of them that its inputs need. */
 #define SPH_VIEW_LIST(X)                                                                          \
     X(U) SPH_3D(X(V)) X(W) X(RHO) X(CS) X(PR) X(M) X(TR) X(TXX) X(TXZ) X(TZZ) X(PVOL) X(DGX)      \
-    SPH_3D(X(DGY)) X(DGZ)
+    SPH_3D(X(DGY)) X(DGZ) X(DDI)
 enum {
 #define SPH_VIEW_ENUM(f) VIEW_##f,
     SPH_VIEW_LIST(SPH_VIEW_ENUM)
@@ -313,6 +321,7 @@ struct sph_report {
     double t0, last;   /* wall clock at the start and at the last bar */
     long first_step, last_step;
     double last_time;  /* simulated time at the last bar */
+    double first_time; /* simulated time at the start (a resumed run's: its snapshot's) */
     int tty, bar_shown;
     FILE *file; /* the run's log, sph.out (report.h) */
 };

@@ -14,7 +14,12 @@
  *    rho0 g 2h / B of Molteni's;
  *  - delta-SPH (Antuono et al. 2010): on a linear density field sampled on
  *    a perturbed lattice with free surfaces, the renormalised gradients are
- *    exact and the term vanishes to rounding; Molteni's does not. */
+ *    exact and the term vanishes to rounding; Molteni's does not;
+ *  - beside dynamic boundaries (par.dd_walls): a pair gives nothing to the
+ *    side next to a wall (DDI 0), and diffusion_inner marks exactly the
+ *    fluid particles with a boundary particle closer than 2h (against a
+ *    brute-force search, with walls and particles of an obstacle strewn
+ *    over the fluid; the boundary's cell lists built here by hand). */
 #include "boundary/pair_dynamic.h"
 #include "check.h"
 #include "diffusion/density_diffusion.h"
@@ -23,6 +28,8 @@
 #include "particles.h"
 
 static struct sph_run run;
+/* the pair's DDI_I, DDI_J inputs (read where par.dd_walls) */
+static sph_real pair_ddi[2] = {R(1.0), R(1.0)};
 
 /* the term of one pair with grad_i W = f r_ij and (delta-SPH) the sum of
  * the two renormalised gradients gs (x, y, z); D_i and D_j */
@@ -37,6 +44,8 @@ static void pair_term_g(sph_real f, const double dr[3], double rho_i, double rho
     in[IN_DRHO] = (sph_real)(rho_i - rho_j);
     in[IN_MI] = (sph_real)mi;
     in[IN_MJ] = (sph_real)mj;
+    in[IN_DDI_I] = pair_ddi[0];
+    in[IN_DDI_J] = pair_ddi[1];
     const sph_pos drx = dr[0], drz = dr[2];
     SPH_3D(const sph_pos dry = dr[1];)
     const sph_real rr2 = (sph_real)(drx * drx SPH_3D(+dry * dry) + drz * drz);
@@ -189,6 +198,118 @@ static void linear_field(void)
     particles_free(p);
 }
 
+/* diffusion_inner against brute force: a floor (z = 0) and a wall (x = 0)
+ * of two staggered boundary layers and a few boundary particles inside a
+ * block of fluid on a perturbed lattice beside them */
+static void inner_flags(void)
+{
+    struct sph_err err;
+    struct sph_params *k = &run.par;
+    struct sph_particles *p = &run.p;
+    struct sph_cells *c = &run.cells;
+    const double dx = 0.01;
+    k->h = (sph_real)(1.3 * dx);
+    k->h2 = k->h * k->h;
+    k->fourh2 = R(4.0) * k->h2;
+    k->one_over_2h = R(0.5) / k->h;
+    const int nxb = 40, ny = SPH_DIM == 3 ? 6 : 1, nzf = 20, nxf = 30;
+    /* the boundary: a floor of 2 nxb, a wall of 2 nzf, ny deep; the fluid */
+    /* and an obstacle: nobs boundary particles strewn over the fluid, so
+     * that the search must look into the cells on every side */
+    const int nobs = 12;
+    const size_t nb = (size_t)(2 * nxb + 2 * nzf) * (size_t)ny + (size_t)nobs;
+    const size_t n = nb + (size_t)nxf * (size_t)nzf * (size_t)ny;
+    CHECK(particles_alloc(p, n, &err) == SPH_OK);
+    CHECK((p->dd_inner = calloc(n, sizeof(sph_real))) != NULL);
+    k->nb = (int)nb;
+    size_t i = 0;
+    unsigned seed = 5;
+    for (int iy = 0; iy < ny; iy++)
+        for (int l = 0; l < 2; l++) {
+            for (int ix = 0; ix < nxb; ix++, i++) { /* the floor, z = 0 and -dx/2 */
+                p->x[i] = (ix + 0.5 * l) * dx;
+                SPH_3D(p->y[i] = iy * dx;)
+                p->z[i] = -0.5 * l * dx;
+            }
+            for (int iz = 0; iz < nzf; iz++, i++) { /* the wall, x = 0 and -dx/2 */
+                p->x[i] = -0.5 * l * dx;
+                SPH_3D(p->y[i] = iy * dx;)
+                p->z[i] = (iz + 1 + 0.5 * l) * dx;
+            }
+        }
+    for (int o = 0; o < nobs; o++, i++) {
+        p->x[i] = (5 + (nxf - 10) * (jitter(&seed) + 0.5)) * dx;
+        SPH_3D(p->y[i] = (ny - 1) * (jitter(&seed) + 0.5) * dx;)
+        p->z[i] = (5 + (nzf - 10) * (jitter(&seed) + 0.5)) * dx;
+    }
+    CHECK(i == nb);
+    for (int iy = 0; iy < ny; iy++)
+        for (int iz = 0; iz < nzf; iz++)
+            for (int ix = 0; ix < nxf; ix++, i++) {
+                p->x[i] = (ix + 1 + 0.3 * jitter(&seed)) * dx;
+                SPH_3D(p->y[i] = (iy + 0.3 * jitter(&seed)) * dx;)
+                p->z[i] = (iz + 1 + 0.3 * jitter(&seed)) * dx;
+            }
+    CHECK(i == n);
+    /* the boundary's cells of side 2h from (-2h, [-2h,] -2h) */
+    const double s2h = 2 * (double)k->h, x0 = -s2h, y0 = -s2h, z0 = -s2h;
+    c->xmin = (sph_real)x0;
+    SPH_3D(c->ymin = (sph_real)y0;)
+    (void)y0;
+    c->zmin = (sph_real)z0;
+    c->ncx = 30;
+    c->ncy = SPH_DIM == 3 ? 6 : 1;
+    c->ncz = 20;
+    c->ncxy = c->ncx * c->ncy;
+    c->nct = c->ncxy * c->ncz;
+    c->start[KIND_BOUNDARY] = calloc((size_t)c->nct + 2, sizeof(int));
+    c->list[KIND_BOUNDARY] = calloc(nb + 1, sizeof(int));
+    int *cell = calloc(nb + 1, sizeof(int)), *fill = calloc((size_t)c->nct + 1, sizeof(int));
+    CHECK(c->start[KIND_BOUNDARY] && c->list[KIND_BOUNDARY] && cell && fill);
+    for (size_t b = 0; b < nb; b++) {
+        const long ix = (long)floor((p->x[b] - x0) / s2h), iz = (long)floor((p->z[b] - z0) / s2h);
+        long iy = 0;
+        SPH_3D(iy = (long)floor((p->y[b] - y0) / s2h);)
+        CHECK(ix >= 0 && ix < c->ncx && iy >= 0 && iy < c->ncy && iz >= 0 && iz < c->ncz);
+        cell[b] = (int)(ix + iy * c->ncx + iz * c->ncxy);
+        c->start[KIND_BOUNDARY][cell[b] + 1]++;
+    }
+    for (int q = 0; q < c->nct; q++)
+        c->start[KIND_BOUNDARY][q + 1] += c->start[KIND_BOUNDARY][q];
+    for (size_t b = 0; b < nb; b++)
+        c->list[KIND_BOUNDARY][c->start[KIND_BOUNDARY][cell[b]] + fill[cell[b]]++] = (int)b;
+    free(fill);
+    free(cell);
+    for (size_t q = 0; q < n; q++)
+        p->dd_inner[q] = R(0.5); /* each must be written */
+    diffusion_inner(&run);
+    int wrong = 0, near = 0;
+    for (size_t q = 0; q < n; q++) {
+        int close = 0;
+        for (size_t b = 0; q >= nb && b < nb && !close; b++) {
+            const double d[3] = {(double)(p->x[q] - p->x[b]),
+                                 SPH_DIM == 3 ? (double)(SPH_3D(p->y[q] - p->y[b]) SPH_2D(0)) : 0,
+                                 (double)(p->z[q] - p->z[b])};
+            close = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < (double)k->fourh2;
+        }
+        const sph_real want = q < nb || close ? R(0.0) : R(1.0);
+        near += q >= nb && close;
+        wrong += p->dd_inner[q] != want;
+    }
+    printf("beside the walls: %d of %zu fluid particles within 2h of a boundary particle; %d "
+           "flags wrong\n",
+           near, n - nb, wrong);
+    CHECK(wrong == 0);
+    CHECK(near > 0 && near < (int)(n - nb) / 2);
+    free(c->start[KIND_BOUNDARY]);
+    free(c->list[KIND_BOUNDARY]);
+    c->start[KIND_BOUNDARY] = NULL;
+    c->list[KIND_BOUNDARY] = NULL;
+    free(p->dd_inner);
+    p->dd_inner = NULL;
+    particles_free(p);
+}
+
 int main(void)
 {
     printf("%s build\n", SPH_DIM_NAME);
@@ -216,6 +337,19 @@ int main(void)
     /* the same with a boundary particle: nothing */
     pair_term(R(-5.0), dr, 1000, 1010, 1, 1, R(0.0), &di, &dj);
     CHECK(di == 0 && dj == 0);
+    /* beside dynamic boundaries: nothing for the side next to a wall */
+    k->dd_walls = 1;
+    pair_ddi[0] = R(0.0);
+    pair_term(R(-5.0), dr, 1000, 1010, 1, 1, R(1.0), &di, &dj);
+    CHECK(di == 0);
+    CHECK_NEAR(dj, -0.01, 1e-13);
+    pair_ddi[0] = R(1.0);
+    pair_ddi[1] = R(0.0);
+    pair_term(R(-5.0), dr, 1000, 1010, 1, 1, R(1.0), &di, &dj);
+    CHECK_NEAR(di, 10.0 / 1010.0, 1e-13);
+    CHECK(dj == 0);
+    pair_ddi[1] = R(1.0);
+    k->dd_walls = 0;
 
     /* the series against pow over the range the set-up allows: with
      * h = 0.1, x = rho0 g 2h / B = 2h gamma g / c0^2 is 0.55 for c0 = 5 m/s
@@ -286,5 +420,6 @@ int main(void)
            fabs(sum[DENSITY_DIFFUSION_FOURTAKAS] / sum[DENSITY_DIFFUSION_MOLTENI]), x2h);
     CHECK(fabs(sum[DENSITY_DIFFUSION_FOURTAKAS]) < x2h * fabs(sum[DENSITY_DIFFUSION_MOLTENI]));
     linear_field();
+    inner_flags();
     return check_summary("test_density_diffusion");
 }

@@ -15,7 +15,7 @@
 #include "../viscosity/viscosity.h"
 
 /* what the body reads (X(arg, INPUT, VIEW, how, when): pair_terms.h);
- * `tensile`, `sps`, `grad`, `diff` and `dsph` are the run's (PAIR_WHEN_DECLARE) */
+ * `tensile`, `sps`, `grad`, `diff`, `dsph` and `ddwalls` are the run's (PAIR_WHEN_DECLARE) */
 #define PAIR_DYNAMIC_INPUTS(X, a)                                                                 \
     X(a, DUX, U, SUB, 1)                                                                          \
     SPH_3D(X(a, DUY, V, SUB, 1))                                                                  \
@@ -34,7 +34,9 @@
     X(a, DRHO, RHO, SUB, diff)                                                                    \
     X(a, DGX_SUM, DGX, ADD, dsph)                                                                 \
     SPH_3D(X(a, DGY_SUM, DGY, ADD, dsph))                                                         \
-    X(a, DGZ_SUM, DGZ, ADD, dsph)
+    X(a, DGZ_SUM, DGZ, ADD, dsph)                                                                 \
+    X(a, DDI_I, DDI, I, ddwalls)                                                                  \
+    X(a, DDI_J, DDI, J, ddwalls)
 
 /* v.r/(r^2 + eta^2) of a receding pair for the time step (0 for
  * approaching pairs: they cannot raise the maximum, which starts at 0) */

@@ -1,6 +1,15 @@
 /* Density diffusion in the continuity equation (issue 15), on pairs of two
  * fluid particles (with dynamic boundaries the boundary particles' density
- * follows the fluid's and is not diffused, as in DualSPHysics):
+ * follows the fluid's and is not diffused, as in DualSPHysics). Beside
+ * dynamic boundaries without mDBC (par.dd_walls) a fluid particle with a
+ * boundary particle within 2h takes none (DualSPHysics's rule for DBC):
+ * the wall holds the fluid off by the density the fluid next to it builds
+ * up, which the diffusion would spread into the fluid beyond (measured
+ * with Fourtakas's term: Case1 lost 38 particles through the walls by
+ * t = 3 s, 1 with the rule, as many as without diffusion; SPHERIC test 2
+ * at 20 layers 15 by t = 0.9 s, none with it, and at 30 layers 427 by
+ * t = 0.84 s). mDBC gives the wall its density from the fluid's, so there
+ * every fluid particle takes it.
  *   drho_i/dt += delta h c0 sum_j psi_ij . grad_i W_ij V_j
  * Molteni & Colagrossi (2009):
  *   psi_ij = 2 (rho_j - rho_i) (r_j - r_i) / |r_ij|^2
@@ -38,6 +47,19 @@
  * no reference sound speed; Fourtakas's correction without Tait, or with
  * a sound speed too low for the series. */
 enum sph_status diffusion_setup(struct sph_run *run, const char *path, struct sph_err *err);
+
+/* whether the run's diffusion leaves the fluid beside its walls alone
+ * (par.dd_walls): density diffusion with dynamic boundaries, no mDBC */
+static inline int diffusion_beside_walls(const struct sph_run *run)
+{
+    return SPH_OPT(run, density_diffusion) != DENSITY_DIFFUSION_NONE &&
+           SPH_OPT(run, boundary) == BOUNDARY_DYNAMIC && SPH_OPT(run, mdbc) == MDBC_NONE;
+}
+
+/* dd_inner of every particle from the current positions (par.dd_walls):
+ * 1 for a fluid particle with no boundary particle closer than 2h, 0 for
+ * the others and the boundary particles. */
+void diffusion_inner(struct sph_run *run);
 
 /* H(x)/rho0 and H(-x)/rho0 from the series c[k] x^(k+1), k < 16 */
 SPH_PAIR_FN void diffusion_hydrostatic(const struct sph_params *k, sph_real x, sph_real *hp,
@@ -81,8 +103,12 @@ SPH_PAIR_FN void density_diffusion_term(const struct sph_params *k, const struct
         gi = half * (gx * g->frx SPH_3D(+gy * g->fry) + gz * g->frz);
         gj = half * (gx * g->frxj SPH_3D(+gy * g->fryj) + gz * g->frzj);
     }
-    PAIR_PUT_I(c, RHO_D, q * PAIR_IN(c, MJ) * rho_i * (dot_i * (d + k->rho0 * hp) - gi));
-    PAIR_PUT_J(c, RHO_D, q * PAIR_IN(c, MI) * rho_j * (dot_j * (k->rho0 * hm - d) + gj));
+    /* beside dynamic boundaries, only where the particle has no boundary
+     * neighbour (its dd_inner; the inputs are 0 for the other runs) */
+    const sph_real qi = k->dd_walls ? q * PAIR_IN(c, DDI_I) : q;
+    const sph_real qj = k->dd_walls ? q * PAIR_IN(c, DDI_J) : q;
+    PAIR_PUT_I(c, RHO_D, qi * PAIR_IN(c, MJ) * rho_i * (dot_i * (d + k->rho0 * hp) - gi));
+    PAIR_PUT_J(c, RHO_D, qj * PAIR_IN(c, MI) * rho_j * (dot_j * (k->rho0 * hm - d) + gj));
 }
 
 #endif

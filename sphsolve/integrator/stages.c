@@ -2,6 +2,7 @@
 
 #include "../boundary/mdbc.h"
 #include "../cells.h"
+#include "../diffusion/density_diffusion.h"
 #include "../diffusion/density_gradient.h"
 #include "../eos/eos.h"
 #include "../interaction.h"
@@ -31,6 +32,8 @@ enum sph_status stage_rates(struct sph_run *run, struct sph_err *err)
             kernel_correction_kgc(run);
         if (run->par.dd_dsph)
             density_gradient(run);
+        if (run->par.dd_walls)
+            diffusion_inner(run);
         interaction_forces(run); /* with SPS the stresses for the next sweep too */
         if (run->p.kc_scale)
             kernel_correction_kc(run);

@@ -202,7 +202,9 @@ FORCE_FN(search_body)(const struct sph_run *run, int k2, int j0, int j1, int j2,
     (void)sound;
     (void)walls;
     const int dsph = diff && run->par.dd_dsph;
+    const int ddwalls = diff && run->par.dd_walls;
     (void)dsph;
+    (void)ddwalls;
 /* whether the search forms an input */
 #define FORCE_TAKES(name, when) ((when) && (!walls || FORCE_WALL_INPUT(IN_##name)))
     /* per input: i's value, broadcast, and (in locals: the vector stores

@@ -47,6 +47,7 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_VALUE_DGX(p, i) ((p)->dsph_gx[i])
 #define VIEW_VALUE_DGY(p, i) ((p)->dsph_gy[i])
 #define VIEW_VALUE_DGZ(p, i) ((p)->dsph_gz[i])
+#define VIEW_VALUE_DDI(p, i) ((p)->dd_inner[i])
 /* the particle array of each, NULL for the computed ones */
 #define VIEW_ARRAY_U(p) ((p)->u)
 #define VIEW_ARRAY_W(p) ((p)->w)
@@ -63,6 +64,7 @@ SPH_PAIR_FN sph_real tensile_r(const struct sph_particles *p, int i)
 #define VIEW_ARRAY_DGX(p) ((p)->dsph_gx)
 #define VIEW_ARRAY_DGY(p) ((p)->dsph_gy)
 #define VIEW_ARRAY_DGZ(p) ((p)->dsph_gz)
+#define VIEW_ARRAY_DDI(p) ((p)->dd_inner)
 /* such an array from slot first on (NULL for none) */
 static inline const sph_real *pair_view_at(const sph_real *a, int first)
 {
@@ -97,8 +99,10 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
 /* The run constants the `when` column of an input list may name: tensile
  * (the kernel's correction), sps, grad and diff (the groups above), sound:
  * whether the viscosity may read the sound speeds (the artificial one
- * does; it never runs with the SPS group), and dsph: delta-SPH's density
- * diffusion (a member of the diff group that also reads the gradients). */
+ * does; it never runs with the SPS group), dsph: delta-SPH's density
+ * diffusion (a member of the diff group that also reads the gradients),
+ * and ddwalls: the diffusion leaves the fluid beside dynamic boundaries
+ * alone (it reads each particle's dd_inner). */
 #define PAIR_WHEN_DECLARE(run) PAIR_WHEN_DECLARE_GROUPS(run, PAIR_RUN_GROUPS(run))
 /* the same with the groups given: a constant in code compiled per group set */
 #define PAIR_WHEN_DECLARE_GROUPS(run, GROUPS)                                                     \
@@ -108,7 +112,9 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
     const int diff = ((GROUPS) & PAIR_GROUP_DIFF) != 0;                                           \
     const int sound = ((GROUPS) & PAIR_GROUP_SPS) == 0;                                           \
     const int dsph = diff && (run)->par.dd_dsph;                                                  \
+    const int ddwalls = diff && (run)->par.dd_walls;                                              \
     (void)dsph;                                                                                   \
+    (void)ddwalls;                                                                                \
     (void)tensile;                                                                                \
     (void)sps;                                                                                    \
     (void)grad;                                                                                   \
@@ -139,7 +145,9 @@ static inline unsigned pair_term_groups(int viscosity, int density_diffusion)
     X(DRHO) /* rho_i - rho_j (density diffusion) */                                               \
     X(DGX_SUM) /* <grad rho>_i + <grad rho>_j (delta-SPH) */                                      \
     SPH_3D(X(DGY_SUM))                                                                            \
-    X(DGZ_SUM)
+    X(DGZ_SUM)                                                                                    \
+    X(DDI_I) /* 1 where i takes density diffusion, 0 beside a dynamic boundary */                 \
+    X(DDI_J)
 enum {
 #define PAIR_INPUT_ENUM(name) IN_##name,
     PAIR_INPUT_LIST(PAIR_INPUT_ENUM)
