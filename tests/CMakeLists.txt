@@ -509,10 +509,12 @@ sph_test(resume_kill_periodic LABEL reliability
 set_tests_properties(resume_kill_Case1_legacy resume_kill_Case2 resume_kill_Case3 resume_kill_Case4
                      resume_kill_Case6 resume_kill_Case8 resume_kill_periodic resume_kill_modern
                      PROPERTIES LABELS "reliability;long")
-# --resume and PHYSICS (issue 15): a changed file is refused
+# --resume and PHYSICS (issue 15): a changed file is refused; its mDBC part
+# on the coarse dam break with every term (a third of Case1_modern's
+# particles at twice the time step)
 sph_test(resume_physics_changed LABEL reliability
          COMMAND bash ${SCRIPTS}/physics_resume.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                 ${SPH_CASES}/Case1/Case1.txt ${SPH_CASES}/Case1/Case1_modern.yaml)
+                 ${SPH_CASES}/Case1/Case1.txt ${CMAKE_CURRENT_SOURCE_DIR}/data/dam_break_all_terms.yaml)
 # the legacy restart of a run with floating bodies (Floating_Bodies.RESTART)
 sph_test(restart_bodies_Case6 LABEL reliability
          COMMAND bash ${SCRIPTS}/restart_bodies.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
@@ -520,16 +522,22 @@ sph_test(restart_bodies_Case6 LABEL reliability
 # (three minutes under the sanitizers, whose pass leaves it out: the bodies'
 # file is read there by Case6's runs and the fuzz harness)
 set_tests_properties(restart_bodies_Case6 PROPERTIES LABELS "reliability;long")
-# the sanitizer pass fills the disk at one point (each fault's path once:
-# all three were a minute there); the normal pass at three
+# the sanitizer pass fills the disk at one point and limits the file size
+# once (each fault's path once: all of them were two minutes there), and
+# solve_report's terminal run is shorter there (a tenth of the speed)
 if(SPH_SANITIZE)
   set(SPH_FULL_DISK_POINTS "400")
+  set(SPH_FILE_LIMITS "700")
+  set(SPH_REPORT_TTY_TMAX 0.07)
 else()
   set(SPH_FULL_DISK_POINTS "0 400 1000")
+  set(SPH_FILE_LIMITS "300 700")
+  set(SPH_REPORT_TTY_TMAX 0.15)
 endif()
 sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt "${SPH_FULL_DISK_POINTS}")
+                 $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt "${SPH_FULL_DISK_POINTS}"
+                 "${SPH_FILE_LIMITS}")
 sph_test(refuse_too_big LABEL errors
          COMMAND bash ${SCRIPTS}/refuse_too_big.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
@@ -567,7 +575,7 @@ sph_test(tools_help LABEL errors
                  $<TARGET_FILE:sphconvert> ${CMAKE_BINARY_DIR}/sphrun)
 sph_test(solve_report LABEL errors
          COMMAND bash ${SCRIPTS}/solve_report.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
-                 ${SPH_CASES}/Case1/Case1.txt)
+                 ${SPH_CASES}/Case1/Case1.txt ${SPH_REPORT_TTY_TMAX})
 sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
          $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>

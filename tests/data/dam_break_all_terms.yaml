@@ -1,9 +1,10 @@
 # A coarse dam break (Case1's geometry at dx = 0.06 m: some 1 700
 # particles) with every term of issue 15 that a box allows at once:
 # delta-SPH density diffusion (its gradient sweep), mDBC no-slip (the ghost
-# velocities), particle shifting (Lind). Test threads_all_terms: 1 and 2
-# threads give the same files bit for bit. Not a physical case: the
-# terms' choice is for coverage. Keys: README.md, "YAML case files".
+# velocities), particle shifting (Lind). Tests threads_all_terms (1 and 2
+# threads give the same files bit for bit) and resume_physics_changed (its
+# mDBC part). Not a physical case: the terms' choice is for coverage.
+# Keys: README.md, "YAML case files".
 options:
   start: new                        # new, restart, new_with_checkpoints, restart_with_checkpoints
   kernel: wendland                  # gaussian, quadratic, cubic_spline, wendland

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# output_faults.sh SPHGEN SPHSOLVE SPHCOMPARE CASEFILE [POINTS]: output that cannot be
+# output_faults.sh SPHGEN SPHSOLVE SPHCOMPARE CASEFILE [POINTS [LIMITS]]: output that cannot be
 # written stops the run with exit 1, naming the file and the cause, and
 # leaves no partial file: a file-size limit (ulimit -f) and a full disk (a
 # small tmpfs, in a private mount namespace) hit at several points, then the
 # run resumed once there is room gives the files of an uninterrupted run; a
 # read-only file system and a directory the user may not write to stop the
 # run before it writes anything. POINTS: the kB left on the full disk, one
-# run each (default "0 400 1000"; the sanitizer pass takes one: each fault's
-# path once).
+# run each (default "0 400 1000"); LIMITS: the file-size limits in kB
+# (default "300 700": RESUME.bin hit at the start, PART.h5 later). The
+# sanitizer pass takes one of each: each fault's path once.
 set -u
-sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4 points=${5:-0 400 1000}
+sphgen=$1 sphsolve=$2 sphcompare=$3 input=$4 points=${5:-0 400 1000} limits=${6:-300 700}
 here=$(cd "$(dirname "$0")" && pwd)
 fail=0
 
@@ -91,7 +92,7 @@ cp -r "$work/gen" "$ref"
 "$sphsolve" -q --output legacy,hdf5 "$ref" || { echo "FAIL: the uninterrupted run exited $?"; exit 1; }
 
 # a file-size limit, hit by RESUME.bin (at the start) or by PART.h5
-for kb in 300 700; do
+for kb in $limits; do
     rm -rf "$work/run" && cp -r "$work/gen" "$work/run"
     (ulimit -f $kb; exec "$sphsolve" -q --output legacy,hdf5 "$work/run") 2> "$work/err"
     rc=$?

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
-# solve_report.sh SPHGEN SPHSOLVE CASEFILE: what sphsolve prints. Not on a
+# solve_report.sh SPHGEN SPHSOLVE CASEFILE [TTY_TMAX]: what sphsolve prints. Not on a
 # terminal: the resolved options, one line per output and the summary;
 # --quiet: nothing; --verbose: every INDAT value and the files written; on a
 # terminal (script(1) gives it one): a progress bar with steps/s and ETA,
 # no per-output lines. The log sph.out in the case directory holds the
 # options with every INDAT value, a line per output and the summary,
 # --quiet or not; a resumed run adds to it. MovingBodyHistory.out is there,
-# empty (no floating bodies), as the legacy leaves it.
+# empty (no floating bodies), as the legacy leaves it. TTY_TMAX: the
+# terminal run's tmax (default 0.15 s; the sanitizer build, ten times
+# slower, redraws the bar as often at 0.07 s).
 set -u
-sphgen=$1 sphsolve=$2 input=$3
+sphgen=$1 sphsolve=$2 input=$3 tty_tmax=${4:-0.15}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
@@ -68,7 +70,7 @@ has "$work/verbose" '^  ENERGY$' "verbose: files written"
 fresh
 # a terminal: the bar is redrawn in place (at most twice a second, so
 # slow it down with one thread and a longer run)
-sed -i "31s/.*/0.15/" "$work/run/INDAT"
+sed -i "31s/.*/$tty_tmax/" "$work/run/INDAT"
 script -qec "'$sphsolve' -t 1 '$work/run'" /dev/null > "$work/tty" 2>&1 || { echo "FAIL: run on a terminal"; fail=1; }
 has "$work/tty" $'\r\\[[#.]{30}\\] +[0-9.]+%  t = ' "terminal: progress bar"
 has "$work/tty" 'steps/s' "terminal: steps/s"
