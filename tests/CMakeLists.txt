@@ -538,6 +538,11 @@ sph_test(output_faults LABEL reliability
          COMMAND bash ${SCRIPTS}/output_faults.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  $<TARGET_FILE:sphcompare> ${SPH_CASES}/Case1/Case1.txt "${SPH_FULL_DISK_POINTS}"
                  "${SPH_FILE_LIMITS}")
+# long for now, with solve_report: even so trimmed they are 48 s and 37 s
+# of the sanitizer pass, and CI's margin under 30 minutes is gone (the
+# CI-like run of dc3d966: 1790 s without apt); back in when the build's
+# time is cut (the 17 compiles of interaction.c)
+set_tests_properties(output_faults PROPERTIES LABELS "reliability;long")
 sph_test(refuse_too_big LABEL errors
          COMMAND bash ${SCRIPTS}/refuse_too_big.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt)
@@ -576,6 +581,7 @@ sph_test(tools_help LABEL errors
 sph_test(solve_report LABEL errors
          COMMAND bash ${SCRIPTS}/solve_report.sh $<TARGET_FILE:sphgen> $<TARGET_FILE:sphsolve>
                  ${SPH_CASES}/Case1/Case1.txt ${SPH_REPORT_TTY_TMAX})
+set_tests_properties(solve_report PROPERTIES LABELS "errors;long")
 sph_test(solve_usage LABEL errors COMMAND bash ${SCRIPTS}/solve_usage.sh $<TARGET_FILE:sphsolve>
          $<TARGET_FILE:sphcompare>)
 sph_test(gen_usage LABEL errors COMMAND bash ${SCRIPTS}/gen_usage.sh $<TARGET_FILE:sphgen>
